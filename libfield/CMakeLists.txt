@@ -1,0 +1,15 @@
+# libfield: the shared field/mesh library every solver and utility links.
+# Each module folder adds its own sources to the one target.
+add_library(field SHARED)
+target_include_directories(field PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(field
+  PUBLIC OpenMP::OpenMP_CXX MPI::MPI_CXX Eigen3::Eigen
+  PRIVATE Boost::program_options PkgConfig::FFTW3 ${FFTW3_THREADS_LIB} ${FFTW3_MPI_LIB}
+          HDF5::HDF5)
+set_target_properties(field PROPERTIES OUTPUT_NAME field LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(spectral)
+add_subdirectory(diagnostics)
+add_subdirectory(particles)

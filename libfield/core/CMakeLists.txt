@@ -1,0 +1,1 @@
+target_sources(field PRIVATE Error.cpp Grid.cpp ParticleSet.cpp)

@@ -1,0 +1,1 @@
+# Integration tests run the binaries on small cases (label: integration).

@@ -1,0 +1,22 @@
+# One GoogleTest executable per libfield module; every test carries the label `unit`.
+function(fieldkit_unit_test name)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+    return()
+  endif()
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE field GTest::gtest GTest::gtest_main)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit
+                       ENVIRONMENT "OMP_NUM_THREADS=2")
+endfunction()
+
+fieldkit_unit_test(test_core)
+fieldkit_unit_test(test_dictionary)
+fieldkit_unit_test(test_case)
+fieldkit_unit_test(test_timedirectory)
+fieldkit_unit_test(test_hdf5)
+fieldkit_unit_test(test_csv)
+fieldkit_unit_test(test_spectral)
+fieldkit_unit_test(test_diagnostics)
+fieldkit_unit_test(test_kernels)
+fieldkit_unit_test(test_transfer)
