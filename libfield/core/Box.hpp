@@ -31,12 +31,15 @@ struct Box {
     constexpr Box grown(int n) const { return grown({n, n, n}); }
     constexpr Box grown(Index3 n) const {
         if (empty()) return {};
-        Box b{{lo[0] - n[0], lo[1] - n[1], lo[2] - n[2]}, {hi[0] + n[0], hi[1] + n[1], hi[2] + n[2]}};
+        Box b{{lo[0] - n[0], lo[1] - n[1], lo[2] - n[2]},
+              {hi[0] + n[0], hi[1] + n[1], hi[2] + n[2]}};
         return b.empty() ? Box{} : b;
     }
     constexpr Box intersect(const Box& other) const {
-        Box b{{std::max(lo[0], other.lo[0]), std::max(lo[1], other.lo[1]), std::max(lo[2], other.lo[2])},
-              {std::min(hi[0], other.hi[0]), std::min(hi[1], other.hi[1]), std::min(hi[2], other.hi[2])}};
+        Box b{{std::max(lo[0], other.lo[0]), std::max(lo[1], other.lo[1]),
+               std::max(lo[2], other.lo[2])},
+              {std::min(hi[0], other.hi[0]), std::min(hi[1], other.hi[1]),
+               std::min(hi[2], other.hi[2])}};
         return b.empty() ? Box{} : b;
     }
     friend constexpr bool operator==(const Box& a, const Box& b) {

@@ -17,10 +17,10 @@ namespace fieldkit {
 template <class T>
 struct FieldView {
     T* data = nullptr;
-    Box box;                  // the allocated box, ghosts included
-    std::int64_t sy = 0;      // stride of j
-    std::int64_t sz = 0;      // stride of k
-    std::int64_t scomp = 0;   // stride of a component
+    Box box;                // the allocated box, ghosts included
+    std::int64_t sy = 0;    // stride of j
+    std::int64_t sz = 0;    // stride of k
+    std::int64_t scomp = 0; // stride of a component
     int components = 0;
 
     std::int64_t offset(int i, int j, int k, int c = 0) const {
@@ -40,8 +40,7 @@ public:
         : grid_(grid), name_(std::move(name)), components_(components), ghosts_(ghosts),
           interior_(grid.local()), allocated_(grid.local().grown(ghosts)) {
         perComponent_ = allocated_.count();
-        const std::size_t bytes =
-            ((sizeof(T) * size() + alignment - 1) / alignment) * alignment;
+        const std::size_t bytes = ((sizeof(T) * size() + alignment - 1) / alignment) * alignment;
         data_.reset(static_cast<T*>(std::aligned_alloc(alignment, bytes ? bytes : alignment)));
         if (!data_) throw std::bad_alloc();
         fill(T{});

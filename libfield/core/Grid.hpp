@@ -12,7 +12,8 @@ namespace fieldkit {
 
 enum class BoundaryKind { periodic, wall, movingWall, inlet, outlet };
 enum Face : int { xmin = 0, xmax, ymin, ymax, zmin, zmax };
-inline constexpr std::array<const char*, 6> faceNames{"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
+inline constexpr std::array<const char*, 6> faceNames{"xmin", "xmax", "ymin",
+                                                      "ymax", "zmin", "zmax"};
 
 std::string_view toString(BoundaryKind kind);
 

@@ -1,8 +1,8 @@
 #pragma once
 // The one loop over a box. It owns the loop order (x innermost, matching the memory layout)
 // and the OpenMP threading; kernels are lambdas taking (i, j, k).
-#include <cstdint>
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <vector>
 

@@ -18,16 +18,20 @@ void ParticleSet::resize(std::size_t n) {
     for (auto& a : x) a.resize(n);
     for (auto& a : v) a.resize(n);
     mass.resize(n);
-    if (affine_) for (auto& a : C) a.resize(n);
-    if (circulation_) for (auto& a : alpha) a.resize(n);
+    if (affine_)
+        for (auto& a : C) a.resize(n);
+    if (circulation_)
+        for (auto& a : alpha) a.resize(n);
 }
 
 void ParticleSet::reserve(std::size_t n) {
     for (auto& a : x) a.reserve(n);
     for (auto& a : v) a.reserve(n);
     mass.reserve(n);
-    if (affine_) for (auto& a : C) a.reserve(n);
-    if (circulation_) for (auto& a : alpha) a.reserve(n);
+    if (affine_)
+        for (auto& a : C) a.reserve(n);
+    if (circulation_)
+        for (auto& a : alpha) a.reserve(n);
 }
 
 void ParticleSet::push_back(const Vec3& position, const Vec3& velocity, double m) {
@@ -36,8 +40,10 @@ void ParticleSet::push_back(const Vec3& position, const Vec3& velocity, double m
         v[a].push_back(velocity[a]);
     }
     mass.push_back(m);
-    if (affine_) for (auto& c : C) c.push_back(0.0);
-    if (circulation_) for (auto& c : alpha) c.push_back(0.0);
+    if (affine_)
+        for (auto& c : C) c.push_back(0.0);
+    if (circulation_)
+        for (auto& c : alpha) c.push_back(0.0);
 }
 
 Mat3 ParticleSet::affine(std::size_t p) const {

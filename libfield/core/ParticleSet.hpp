@@ -13,8 +13,8 @@ namespace fieldkit {
 
 class ParticleSet {
 public:
-    std::array<std::vector<double>, 3> x;     // position
-    std::array<std::vector<double>, 3> v;     // velocity
+    std::array<std::vector<double>, 3> x; // position
+    std::array<std::vector<double>, 3> v; // velocity
     std::vector<double> mass;
     std::array<std::vector<double>, 9> C;     // affine matrix C(r, c) = C[3 r + c], optional
     std::array<std::vector<double>, 3> alpha; // vector circulation, optional
@@ -32,8 +32,16 @@ public:
     Vec3 position(std::size_t p) const { return {x[0][p], x[1][p], x[2][p]}; }
     Vec3 velocity(std::size_t p) const { return {v[0][p], v[1][p], v[2][p]}; }
     Mat3 affine(std::size_t p) const;
-    void setPosition(std::size_t p, const Vec3& q) { x[0][p] = q[0]; x[1][p] = q[1]; x[2][p] = q[2]; }
-    void setVelocity(std::size_t p, const Vec3& u) { v[0][p] = u[0]; v[1][p] = u[1]; v[2][p] = u[2]; }
+    void setPosition(std::size_t p, const Vec3& q) {
+        x[0][p] = q[0];
+        x[1][p] = q[1];
+        x[2][p] = q[2];
+    }
+    void setVelocity(std::size_t p, const Vec3& u) {
+        v[0][p] = u[0];
+        v[1][p] = u[1];
+        v[2][p] = u[2];
+    }
     void setAffine(std::size_t p, const Mat3& m);
 
     // Wraps every position into the box along periodic axes (used during a run only).

@@ -138,7 +138,7 @@ TEST(ParticleSet, WrapPeriodicPutsEveryPositionInsideTheBox) {
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> u(-10, 10);
     for (int n = 0; n < 1000; ++n) p.push_back(Vec3(u(rng), u(rng), 0.5), Vec3::Zero(), 1.0);
-    p.push_back(Vec3(1.0, 1.0, 0.5), Vec3::Zero(), 1.0);           // exactly on upper faces
+    p.push_back(Vec3(1.0, 1.0, 0.5), Vec3::Zero(), 1.0);             // exactly on upper faces
     p.push_back(Vec3(-1.0 - 1e-18, -1e-18, 0.5), Vec3::Zero(), 1.0); // just below lower faces
     const auto before = p.x[0];
     p.wrapPeriodic(g);
