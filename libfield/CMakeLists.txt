@@ -4,7 +4,7 @@ add_library(field SHARED)
 target_include_directories(field PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(field
   PUBLIC OpenMP::OpenMP_CXX MPI::MPI_CXX Eigen3::Eigen
-  PRIVATE Boost::program_options PkgConfig::FFTW3 ${FFTW3_THREADS_LIB} ${FFTW3_MPI_LIB}
+  PUBLIC Boost::program_options PRIVATE PkgConfig::FFTW3 ${FFTW3_THREADS_LIB} ${FFTW3_MPI_LIB}
           HDF5::HDF5)
 set_target_properties(field PROPERTIES OUTPUT_NAME field LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
@@ -13,3 +13,5 @@ add_subdirectory(io)
 add_subdirectory(spectral)
 add_subdirectory(diagnostics)
 add_subdirectory(particles)
+add_subdirectory(case)
+add_subdirectory(run)
