@@ -1,1 +1,1 @@
-target_sources(field PRIVATE Dictionary.cpp)
+target_sources(field PRIVATE Case.cpp CommandLine.cpp Dictionary.cpp)
