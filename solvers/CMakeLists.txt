@@ -1,1 +1,1 @@
-# Solver executables
+add_subdirectory(pic3d)

@@ -6,13 +6,16 @@ namespace fieldkit {
 
 DictionarySchema controlDictSchema() {
     DictionarySchema s("controlDict", "system/controlDict", "time control");
-    s.choice("application", {"pic3d", "lbm3d", "vortex3d"}, "", "the solver the case is set up for");
+    s.choice("application", {"pic3d", "lbm3d", "vortex3d"}, "",
+             "the solver the case is set up for");
     s.choice("startFrom", {"startTime", "latestTime"}, "startTime", "where a run starts");
     s.optional<double>("startTime", 0.0, "the start time (its directory holds the initial state)");
     s.required<double>("endTime", "the time the run stops");
-    s.required<double>("deltaT", "the time step, or with maxCo the largest step allowed", positive());
+    s.required<double>("deltaT", "the time step, or with maxCo the largest step allowed",
+                       positive());
     s.required<double>("writeInterval", "simulated time between writes", positive());
-    s.optionalNoDefault<double>("maxCo", "adaptive time step: the largest Courant number", inRange(0, 1));
+    s.optionalNoDefault<double>("maxCo", "adaptive time step: the largest Courant number",
+                                inRange(0, 1));
     s.optional<int>("timePrecision", 6, "significant digits of time directory names", atLeast(1));
     s.choice("fftwPlanner", {"measure", "estimate"}, "measure",
              "FFTW planning (estimate is fast to plan, for tests)");
@@ -25,8 +28,9 @@ DictionarySchema meshDictSchema() {
     s.optional<Vec3>("origin", Vec3::Zero(), "the lower corner of the box");
     s.required<Vec3>("length", "the box's edge lengths", allPositive());
     for (const char* face : faceNames)
-        s.choice(std::string("boundary.") + face, {"periodic", "wall", "movingWall", "inlet", "outlet"},
-                 "periodic", std::string("boundary kind of face ") + face);
+        s.choice(std::string("boundary.") + face,
+                 {"periodic", "wall", "movingWall", "inlet", "outlet"}, "periodic",
+                 std::string("boundary kind of face ") + face);
     for (const char* face : faceNames) {
         const std::string sec = std::string("boundary.") + face;
         s.optional<Vec3>(sec + ".velocity", Vec3::Zero(), "velocity of a movingWall or inlet face");
@@ -58,7 +62,8 @@ BoundaryKind boundaryKind(const std::string& word) {
 Case::Case(const CommandLine& commandLine, const std::string& application)
     : commandLine_(&commandLine), dir_(commandLine.caseDir) {
     if (!std::filesystem::is_directory(dir_))
-        throw InputError(dir_.string() + ": no such case directory; expected a directory with system/controlDict");
+        throw InputError(dir_.string() +
+                         ": no such case directory; expected a directory with system/controlDict");
     controlDict_ = read(controlDictSchema());
     meshDict_ = read(meshDictSchema());
     const Dictionary physical = read(physicalPropertiesSchema(), true);
@@ -74,11 +79,13 @@ Case::Case(const CommandLine& commandLine, const std::string& application)
     c.timePrecision = controlDict_.get<int>("timePrecision");
     c.fftwPlanner = controlDict_.get<std::string>("fftwPlanner");
     if (!(c.endTime > c.startTime))
-        throw controlDict_.error("endTime", "a time after startTime = " + detail::defaultText(c.startTime));
+        throw controlDict_.error("endTime",
+                                 "a time after startTime = " + detail::defaultText(c.startTime));
     if (!application.empty() && c.application != application)
-        throw controlDict_.error("application", "'" + application + "': this case is set up for " +
-                                                    c.application + "; run " + c.application +
-                                                    " or pass --controlDict.application=" + application);
+        throw controlDict_.error("application",
+                                 "'" + application + "': this case is set up for " + c.application +
+                                     "; run " + c.application +
+                                     " or pass --controlDict.application=" + application);
 
     std::array<FaceCondition, 6> faces{};
     for (int f = 0; f < 6; ++f) {
@@ -92,12 +99,13 @@ Case::Case(const CommandLine& commandLine, const std::string& application)
         const bool upper = faces[2 * a + 1].kind == BoundaryKind::periodic;
         if (lower != upper)
             throw meshDict_.error(std::string("boundary.") + faceNames[lower ? 2 * a + 1 : 2 * a],
-                                  std::string("periodic, as its opposite face ") + faceNames[lower ? 2 * a : 2 * a + 1] +
+                                  std::string("periodic, as its opposite face ") +
+                                      faceNames[lower ? 2 * a : 2 * a + 1] +
                                       " is (periodic faces come in pairs), or a non-periodic " +
                                       faceNames[lower ? 2 * a : 2 * a + 1]);
     }
-    grid_ = Grid(meshDict_.get<Index3>("cells"), meshDict_.get<Vec3>("origin"), meshDict_.get<Vec3>("length"),
-                 faces);
+    grid_ = Grid(meshDict_.get<Index3>("cells"), meshDict_.get<Vec3>("origin"),
+                 meshDict_.get<Vec3>("length"), faces);
 
     physics_.nu = physical.get<double>("nu");
     physics_.rho = physical.get<double>("rho");

@@ -16,7 +16,7 @@ struct ControlSettings {
     bool startFromLatest = false;
     double startTime = 0;
     double endTime = 0;
-    double deltaT = 0;       // the step, or with maxCo the largest step allowed
+    double deltaT = 0; // the step, or with maxCo the largest step allowed
     double writeInterval = 0;
     std::optional<double> maxCo;
     int timePrecision = 6;

@@ -45,11 +45,16 @@ CommandLine parseCommandLine(int argc, const char* const argv[], const Applicati
     all.add(app.options);
 
     // Single-dash long options as OpenFOAM writes them (-case), no guessing of abbreviations.
-    const int style = (po::command_line_style::unix_style | po::command_line_style::allow_long_disguise) &
-                      ~po::command_line_style::allow_guessing;
+    const int style =
+        (po::command_line_style::unix_style | po::command_line_style::allow_long_disguise) &
+        ~po::command_line_style::allow_guessing;
     po::parsed_options parsed(&all);
     try {
-        parsed = po::command_line_parser(argc, argv).options(all).style(style).allow_unregistered().run();
+        parsed = po::command_line_parser(argc, argv)
+                     .options(all)
+                     .style(style)
+                     .allow_unregistered()
+                     .run();
     } catch (const po::error& e) {
         throw InputError("command line: " + printable(e.what()) + "; see " + app.name + " -help");
     }
@@ -58,10 +63,11 @@ CommandLine parseCommandLine(int argc, const char* const argv[], const Applicati
     for (const auto& d : app.dictionaries) dictNames.push_back(d.name());
     std::vector<po::option> known;
     for (const auto& opt : parsed.options) {
-        const std::string token = opt.original_tokens.empty() ? opt.string_key : opt.original_tokens.front();
+        const std::string token =
+            opt.original_tokens.empty() ? opt.string_key : opt.original_tokens.front();
         if (opt.position_key >= 0)
-            throw InputError("command line: unexpected argument '" + printable(token) + "'; see " + app.name +
-                             " -help");
+            throw InputError("command line: unexpected argument '" + printable(token) + "'; see " +
+                             app.name + " -help");
         if (!opt.unregistered) {
             known.push_back(opt);
             continue;
@@ -77,13 +83,15 @@ CommandLine parseCommandLine(int argc, const char* const argv[], const Applicati
             for (const auto& o : all.options())
                 if (!name.empty() && o->long_name().rfind(name, 0) == 0)
                     hint = "; did you mean -" + o->long_name() + "? (options are not abbreviated)";
-            if (dot != std::string::npos) hint = "; " + app.name + " reads no dictionary '" + printable(dict) + "'";
-            throw InputError("command line: unknown option '" + printable(token) + "'" + hint + "; see " +
-                             app.name + " -help");
+            if (dot != std::string::npos)
+                hint = "; " + app.name + " reads no dictionary '" + printable(dict) + "'";
+            throw InputError("command line: unknown option '" + printable(token) + "'" + hint +
+                             "; see " + app.name + " -help");
         }
         const auto eq = token.find('=');
         if (eq == std::string::npos)
-            throw InputError("command line: '" + printable(token) + "': expected --" + printable(name) + "=VALUE");
+            throw InputError("command line: '" + printable(token) + "': expected --" +
+                             printable(name) + "=VALUE");
         cl.overrides[dict].emplace_back(name.substr(dot + 1), token.substr(eq + 1));
     }
     parsed.options = known;

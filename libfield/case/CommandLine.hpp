@@ -13,9 +13,10 @@
 namespace fieldkit {
 
 struct Application {
-    std::string name;                          // pic3d, setFields, ...
-    std::string synopsis;                      // one line: what it does
-    std::vector<DictionarySchema> dictionaries; // the dictionaries it reads, for -help and overrides
+    std::string name;     // pic3d, setFields, ...
+    std::string synopsis; // one line: what it does
+    std::vector<DictionarySchema>
+        dictionaries; // the dictionaries it reads, for -help and overrides
     boost::program_options::options_description options{"Options"}; // its own flags
 };
 
@@ -23,7 +24,7 @@ struct CommandLine {
     std::filesystem::path caseDir = ".";
     std::map<std::string, Overrides> overrides; // by dictionary name
     boost::program_options::variables_map options;
-    std::string invocation;                     // the command as typed, for the log header
+    std::string invocation; // the command as typed, for the log header
 
     const Overrides& overridesOf(const std::string& dictionary) const;
     bool has(const std::string& option) const { return options.count(option) > 0; }

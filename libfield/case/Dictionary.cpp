@@ -99,7 +99,8 @@ void validateList(boost::any& out, const std::vector<std::string>& tokens) {
     po::validators::check_first_occurrence(out);
     const auto words = splitWords(tokens);
     NumberList<T, N> list;
-    if (words.size() != std::size_t(N)) throw po::invalid_option_value(po::validators::get_single_string(tokens));
+    if (words.size() != std::size_t(N))
+        throw po::invalid_option_value(po::validators::get_single_string(tokens));
     for (int n = 0; n < N; ++n)
         if (!parseNumber(words[std::size_t(n)], list.values[std::size_t(n)]))
             throw po::invalid_option_value(words[std::size_t(n)]);
@@ -127,12 +128,15 @@ DictionarySchema& DictionarySchema::choice(const std::string& key, std::vector<s
                                            const std::string& meaning) {
     std::string allowed;
     for (const auto& w : words) allowed += (allowed.empty() ? "" : " | ") + w;
-    Check<std::string> check = [words, allowed](const std::string& v) -> std::optional<std::string> {
+    Check<std::string> check = [words,
+                                allowed](const std::string& v) -> std::optional<std::string> {
         if (std::find(words.begin(), words.end(), v) != words.end()) return std::nullopt;
         return "one of: " + allowed;
     };
-    if (defaultWord.empty()) required<std::string>(key, meaning, check);
-    else optional<std::string>(key, defaultWord, meaning, check);
+    if (defaultWord.empty())
+        required<std::string>(key, meaning, check);
+    else
+        optional<std::string>(key, defaultWord, meaning, check);
     keys_.back().expected = "one of: " + allowed;
     return *this;
 }
@@ -156,7 +160,9 @@ std::string DictionarySchema::usage() const {
             section = sec;
         }
         out << "    " << (sec.empty() ? "" : "  ") << name << " = "
-            << (k.required ? "(required)" : k.defaultText.empty() ? "(optional)" : k.defaultText)
+            << (k.required              ? "(required)"
+                : k.defaultText.empty() ? "(optional)"
+                                        : k.defaultText)
             << "\n        " << k.meaning << "; " << k.expected << "\n";
     }
     return out.str();
@@ -230,9 +236,9 @@ FileScan scanLines(const std::string& file, const std::string& content) {
         const unsigned char c = static_cast<unsigned char>(content[n]);
         if (c == '\n') ++line;
         if ((c < 0x20 && c != '\n' && c != '\t' && c != '\r') || c == 0x7f)
-            throw InputError(file + ":" + std::to_string(line) +
-                             ": not a text dictionary (control byte " +
-                             printable(std::string(1, char(c))) + "); expected 'key = value' lines");
+            throw InputError(
+                file + ":" + std::to_string(line) + ": not a text dictionary (control byte " +
+                printable(std::string(1, char(c))) + "); expected 'key = value' lines");
     }
     FileScan scan;
     std::istringstream in(content);
@@ -260,10 +266,12 @@ FileScan scanLines(const std::string& file, const std::string& content) {
             std::getline(words, rest);
             rest = trim(rest);
             if (!rest.empty() && rest.back() == ';') rest.pop_back();
-            std::string hint = key.find_first_of("{}") == std::string::npos && !rest.empty()
-                                   ? "; write '" + printable(key) + " = " + printable(trim(rest)) + "'"
-                                   : "; write 'key = value' lines and [section] headers";
-            throw InputError(where + "'" + printable(text) + "' is not 'key = value' (OpenFOAM syntax?)" + hint);
+            std::string hint =
+                key.find_first_of("{}") == std::string::npos && !rest.empty()
+                    ? "; write '" + printable(key) + " = " + printable(trim(rest)) + "'"
+                    : "; write 'key = value' lines and [section] headers";
+            throw InputError(where + "'" + printable(text) +
+                             "' is not 'key = value' (OpenFOAM syntax?)" + hint);
         }
         const std::string key = trim(text.substr(0, eq));
         std::string value = trim(text.substr(eq + 1));
@@ -287,7 +295,8 @@ std::vector<std::string> Dictionary::sectionNames(const std::filesystem::path& f
     std::ostringstream content;
     content << in.rdbuf();
     std::vector<std::string> names;
-    for (const auto& [name, line] : scanLines(file.string(), content.str()).sections) names.push_back(name);
+    for (const auto& [name, line] : scanLines(file.string(), content.str()).sections)
+        names.push_back(name);
     return names;
 }
 
@@ -302,7 +311,8 @@ Dictionary Dictionary::read(const std::filesystem::path& caseDir, const Dictiona
     for (const auto& k : schema.keys()) {
         known.push_back(k.key);
         const std::string sec = sectionOf(k.key);
-        if (!sec.empty() && std::find(knownSections.begin(), knownSections.end(), sec) == knownSections.end())
+        if (!sec.empty() &&
+            std::find(knownSections.begin(), knownSections.end(), sec) == knownSections.end())
             knownSections.push_back(sec);
     }
 
@@ -315,29 +325,32 @@ Dictionary Dictionary::read(const std::filesystem::path& caseDir, const Dictiona
         buf << in.rdbuf();
         content = buf.str();
     } else if (!allowMissing || std::filesystem::exists(dict.file_)) {
-        throw InputError(file + ": " +
-                         (std::filesystem::exists(dict.file_) ? "is not a regular file" : "not found") +
-                         "; expected the dictionary " + schema.name() + " (see -help)");
+        throw InputError(
+            file + ": " +
+            (std::filesystem::exists(dict.file_) ? "is not a regular file" : "not found") +
+            "; expected the dictionary " + schema.name() + " (see -help)");
     }
     const FileScan scan = scanLines(file, content);
     for (const auto& [section, line] : scan.sections)
         if (std::find(knownSections.begin(), knownSections.end(), section) == knownSections.end())
-            throw InputError(file + ":" + std::to_string(line) + ": unknown section [" + printable(section) + "]" +
-                             suggestion(section, knownSections) +
+            throw InputError(file + ":" + std::to_string(line) + ": unknown section [" +
+                             printable(section) + "]" + suggestion(section, knownSections) +
                              (knownSections.empty() ? "; this dictionary has no sections"
                                                     : "; known sections: " + join(knownSections)));
 
     po::options_description desc(schema.name());
     for (const auto& k : schema.keys())
-        desc.add_options()(k.key.c_str(), static_cast<po::value_semantic*>(k.makeSemantic()), k.meaning.c_str());
+        desc.add_options()(k.key.c_str(), static_cast<po::value_semantic*>(k.makeSemantic()),
+                           k.meaning.c_str());
 
     po::variables_map vm;
     // Command-line values first: Program_options keeps the first stored value of a key.
     for (const auto& [key, value] : overrides) {
-        const std::string where = "command line: --" + schema.name() + "." + key + "=" + printable(value) + ": ";
+        const std::string where =
+            "command line: --" + schema.name() + "." + key + "=" + printable(value) + ": ";
         if (!schema.hasKey(key))
-            throw InputError(where + file + " has no key '" + printable(key) + "'" + suggestion(key, known) +
-                             "; known keys: " + join(known));
+            throw InputError(where + file + " has no key '" + printable(key) + "'" +
+                             suggestion(key, known) + "; known keys: " + join(known));
         std::istringstream line(key + " = " + value + "\n");
         try {
             po::store(po::parse_config_file(line, desc, false), vm);
@@ -356,23 +369,28 @@ Dictionary Dictionary::read(const std::filesystem::path& caseDir, const Dictiona
         std::string key = e.get_option_name();
         key.erase(0, key.find_first_not_of('-'));
         const auto located = scan.keys.find(key);
-        const std::string line = located == scan.keys.end() ? "" : ":" + std::to_string(located->second.line);
+        const std::string line =
+            located == scan.keys.end() ? "" : ":" + std::to_string(located->second.line);
         const std::string sec = sectionOf(key);
         std::vector<std::string> inSection;
         for (const auto& k : known)
             if (sectionOf(k) == sec) inSection.push_back(k);
-        throw InputError(file + line + ": unknown key '" + printable(key) + "'" + suggestion(key, known) +
-                         "; known keys" + (sec.empty() ? "" : " in [" + sec + "]") + ": " + join(inSection));
+        throw InputError(file + line + ": unknown key '" + printable(key) + "'" +
+                         suggestion(key, known) + "; known keys" +
+                         (sec.empty() ? "" : " in [" + sec + "]") + ": " + join(inSection));
     } catch (const po::error_with_option_name& e) {
         std::string key = e.get_option_name();
         key.erase(0, key.find_first_not_of('-'));
         const auto located = scan.keys.find(key);
         const auto spec = std::find_if(schema.keys().begin(), schema.keys().end(),
                                        [&](const auto& k) { return k.key == key; });
-        const std::string line = located == scan.keys.end() ? "" : ":" + std::to_string(located->second.line);
-        const std::string value = located == scan.keys.end() ? "" : " = '" + printable(located->second.value) + "'";
-        throw InputError(file + line + ": key '" + printable(key) + "'" + value + ": expected " +
-                         (spec == schema.keys().end() ? std::string("a valid value") : spec->expected));
+        const std::string line =
+            located == scan.keys.end() ? "" : ":" + std::to_string(located->second.line);
+        const std::string value =
+            located == scan.keys.end() ? "" : " = '" + printable(located->second.value) + "'";
+        throw InputError(
+            file + line + ": key '" + printable(key) + "'" + value + ": expected " +
+            (spec == schema.keys().end() ? std::string("a valid value") : spec->expected));
     } catch (const po::error& e) {
         throw InputError(file + ": " + printable(e.what()));
     }
@@ -388,8 +406,8 @@ Dictionary Dictionary::read(const std::filesystem::path& caseDir, const Dictiona
             dict.values_[k.key] = k.convert(vm[k.key].value());
             if (auto bad = k.check(dict.values_[k.key])) throw dict.error(k.key, *bad);
         } else if (k.required) {
-            throw InputError(file + ": missing required key '" + k.key + "' (" + k.meaning + "); expected " +
-                             k.expected);
+            throw InputError(file + ": missing required key '" + k.key + "' (" + k.meaning +
+                             "); expected " + k.expected);
         } else if (k.defaultValue.has_value()) {
             dict.defaults_[k.key] = k.defaultValue;
         }

@@ -38,7 +38,8 @@ using Overrides = std::vector<std::pair<std::string, std::string>>;
 class DictionarySchema {
 public:
     // name: the dictionary's name on the command line (controlDict); path: relative to the case.
-    DictionarySchema(std::string name, std::filesystem::path relativePath, std::string purpose = {});
+    DictionarySchema(std::string name, std::filesystem::path relativePath,
+                     std::string purpose = {});
 
     template <class T>
     DictionarySchema& required(const std::string& key, const std::string& meaning,
@@ -64,13 +65,13 @@ public:
     struct Key {
         std::string key;
         std::string meaning;
-        std::string expected;     // "a number", "one of: pic | flip", ...
-        std::string defaultText;  // empty: no default
+        std::string expected;    // "a number", "one of: pic | flip", ...
+        std::string defaultText; // empty: no default
         bool required = false;
-        std::any defaultValue;    // empty: no default
-        std::function<void*()> makeSemantic;                 // a new po::value_semantic*
-        std::function<std::any(const boost::any&)> convert;  // parsed value -> user type
-        std::function<std::optional<std::string>(const std::any&)> check;    // on the stored value
+        std::any defaultValue;                              // empty: no default
+        std::function<void*()> makeSemantic;                // a new po::value_semantic*
+        std::function<std::any(const boost::any&)> convert; // parsed value -> user type
+        std::function<std::optional<std::string>(const std::any&)> check; // on the stored value
     };
     const std::vector<Key>& keys() const { return keys_; }
 
@@ -108,12 +109,11 @@ public:
 private:
     std::filesystem::path file_;
     std::string name_;
-    std::map<std::string, std::any> values_;       // set by the user (file or command line)
+    std::map<std::string, std::any> values_; // set by the user (file or command line)
     std::map<std::string, std::any> defaults_;
-    std::map<std::string, std::string> origin_;    // "file:line" or "command line"
-    std::map<std::string, std::string> text_;      // the value as written
+    std::map<std::string, std::string> origin_; // "file:line" or "command line"
+    std::map<std::string, std::string> text_;   // the value as written
 };
-
 
 } // namespace fieldkit
 

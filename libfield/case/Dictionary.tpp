@@ -34,13 +34,20 @@ struct Stored<Index3> {
 
 template <class T>
 std::string expectedText() {
-    if constexpr (std::is_same_v<T, double>) return "a number";
-    else if constexpr (std::is_same_v<T, int>) return "an integer";
-    else if constexpr (std::is_same_v<T, bool>) return "true or false";
-    else if constexpr (std::is_same_v<T, std::string>) return "a word";
-    else if constexpr (std::is_same_v<T, Vec3>) return "three numbers such as '1 0 0'";
-    else if constexpr (std::is_same_v<T, Index3>) return "three integers such as '64 64 64'";
-    else static_assert(sizeof(T) == 0, "unsupported dictionary value type");
+    if constexpr (std::is_same_v<T, double>)
+        return "a number";
+    else if constexpr (std::is_same_v<T, int>)
+        return "an integer";
+    else if constexpr (std::is_same_v<T, bool>)
+        return "true or false";
+    else if constexpr (std::is_same_v<T, std::string>)
+        return "a word";
+    else if constexpr (std::is_same_v<T, Vec3>)
+        return "three numbers such as '1 0 0'";
+    else if constexpr (std::is_same_v<T, Index3>)
+        return "three integers such as '64 64 64'";
+    else
+        static_assert(sizeof(T) == 0, "unsupported dictionary value type");
 }
 
 std::string defaultText(double v);

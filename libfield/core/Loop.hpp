@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "core/Box.hpp"
@@ -32,29 +33,58 @@ inline void parallelFor(const Box& b, F&& f) {
     }
 }
 
-// Parallel sum of f(i, j, k) over the box. The partial sums are combined in a fixed order
-// (one per row, then added serially), so the result does not depend on the thread count.
-template <class F>
-inline double parallelSum(const Box& b, F&& f) {
-    if (b.empty()) return 0.0;
+// Zero of a sum's type: a number, or an Eigen vector's Zero().
+template <class T>
+inline T zeroOf() {
+    if constexpr (std::is_arithmetic_v<T>)
+        return T(0);
+    else
+        return T::Zero();
+}
+
+// Parallel sum of f(i, j, k) over the box (T: double or Vec3). The rows are summed in blocks
+// of fixed size combined in order, so the result does not depend on the thread count.
+template <class F, class T = std::invoke_result_t<F, int, int, int>>
+inline T parallelSum(const Box& b, F&& f) {
+    const T zero = zeroOf<T>();
+    if (b.empty()) return zero;
     const int ny = b.size(1);
     const std::int64_t rows = std::int64_t(b.size(2)) * ny;
-    double total = 0.0;
-    // Rows are summed in blocks so the reduction order is fixed and the partials few.
     constexpr std::int64_t block = 64;
     const std::int64_t nblocks = (rows + block - 1) / block;
-    std::vector<double> partial(std::size_t(nblocks), 0.0);
+    std::vector<T> partial(std::size_t(nblocks), zero);
 #pragma omp parallel for schedule(static)
     for (std::int64_t bl = 0; bl < nblocks; ++bl) {
-        double s = 0.0;
+        T s = zero;
         for (std::int64_t r = bl * block; r < std::min(rows, (bl + 1) * block); ++r) {
             const int k = b.lo[2] + int(r / ny);
             const int j = b.lo[1] + int(r % ny);
             for (int i = b.lo[0]; i <= b.hi[0]; ++i) s += f(i, j, k);
         }
+        partial[std::size_t(bl)] = s;
+    }
+    T total = zero;
+    for (const T& p : partial) total += p;
+    return total;
+}
+
+// Parallel sum of f(n) for n in [0, count), in fixed blocks combined in order (thread-count
+// independent), for reductions over particles.
+template <class F, class T = std::invoke_result_t<F, std::size_t>>
+inline T parallelSumN(std::size_t count, F&& f) {
+    constexpr std::size_t block = 4096;
+    const std::size_t nblocks = (count + block - 1) / block;
+    const T zero = zeroOf<T>();
+    if (count == 0) return zero;
+    std::vector<T> partial(nblocks, zero);
+#pragma omp parallel for schedule(static)
+    for (std::size_t bl = 0; bl < nblocks; ++bl) {
+        T s = zero;
+        for (std::size_t n = bl * block; n < std::min(count, (bl + 1) * block); ++n) s += f(n);
         partial[bl] = s;
     }
-    for (std::int64_t bl = 0; bl < nblocks; ++bl) total += partial[bl];
+    T total = zero;
+    for (const T& p : partial) total += p;
     return total;
 }
 

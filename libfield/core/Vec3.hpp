@@ -1,6 +1,7 @@
 #pragma once
 // Small dense vectors and matrices come from Eigen.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 namespace fieldkit {

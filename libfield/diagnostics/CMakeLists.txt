@@ -1,1 +1,1 @@
-target_sources(field PRIVATE)
+target_sources(field PRIVATE Diagnostics.cpp DiagnosticsCsv.cpp)

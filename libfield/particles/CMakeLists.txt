@@ -1,1 +1,2 @@
-target_sources(field PRIVATE)
+target_sources(field PRIVATE Kernels.cpp SlabPlan.cpp Transfer.cpp Interpolation.cpp
+                             ParticleSort.cpp Seeding.cpp)

@@ -1,1 +1,1 @@
-target_sources(field PRIVATE)
+target_sources(field PRIVATE Log.cpp Main.cpp Signals.cpp SolverRun.cpp TimeControl.cpp)

@@ -37,7 +37,8 @@ std::string errorOf(std::vector<std::string> args) {
     return "";
 }
 
-void writeCase(const std::filesystem::path& dir, const std::string& control = "", const std::string& mesh = "") {
+void writeCase(const std::filesystem::path& dir, const std::string& control = "",
+               const std::string& mesh = "") {
     writeText(dir / "system/controlDict",
               "application = pic3d\nendTime = 1\ndeltaT = 0.1\nwriteInterval = 0.5\n" + control);
     writeText(dir / "system/meshDict", "cells = 8 8 1\nlength = 1 1 0.125\n" + mesh);
@@ -70,7 +71,8 @@ TEST(CommandLine, CaseInEveryOpenFoamSpelling) {
 TEST(CommandLine, OverridesAreGroupedByDictionaryWithDottedSections) {
     auto cl = parse({"--controlDict.endTime=0.5", "--meshDict.boundary.zmax=wall"});
     ASSERT_EQ(cl.overridesOf("controlDict").size(), 1u);
-    EXPECT_EQ(cl.overridesOf("controlDict")[0], (std::pair<std::string, std::string>{"endTime", "0.5"}));
+    EXPECT_EQ(cl.overridesOf("controlDict")[0],
+              (std::pair<std::string, std::string>{"endTime", "0.5"}));
     EXPECT_EQ(cl.overridesOf("meshDict")[0].first, "boundary.zmax");
     EXPECT_TRUE(cl.overridesOf("physicalProperties").empty());
 }
@@ -93,8 +95,9 @@ TEST(CommandLine, UnknownAndAbbreviatedOptionsAreErrors) {
 
 TEST(Case, ReadsGridControlAndDefaults) {
     TempDir dir;
-    writeCase(dir.path, "maxCo = 0.5\n", "origin = -1 0 0\n[boundary]\nzmin = wall\nzmax = movingWall\n"
-                                          "[boundary.zmax]\nvelocity = 1 0 0\n");
+    writeCase(dir.path, "maxCo = 0.5\n",
+              "origin = -1 0 0\n[boundary]\nzmin = wall\nzmax = movingWall\n"
+              "[boundary.zmax]\nvelocity = 1 0 0\n");
     auto cl = parse({"-case", dir.path.string(), "--controlDict.endTime=2"});
     Case c(cl, "pic3d");
     EXPECT_EQ(c.control().endTime, 2.0);

@@ -38,7 +38,8 @@ std::string errorOf(const std::string& text, const Overrides& o = {}) {
 
 void expectMentions(const std::string& message, std::initializer_list<const char*> words) {
     EXPECT_FALSE(message.empty());
-    for (const char* w : words) EXPECT_NE(message.find(w), std::string::npos) << message << "\n  lacks: " << w;
+    for (const char* w : words)
+        EXPECT_NE(message.find(w), std::string::npos) << message << "\n  lacks: " << w;
     EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
 }
 
@@ -80,8 +81,9 @@ TEST(Dictionary, BadValueNamesKeyValueAndExpectedType) {
 }
 
 TEST(Dictionary, WrongWordListsTheAllowedWords) {
-    expectMentions(errorOf("application = icoFoam\nendTime = 1\n"),
-                   {"system/controlDict:1", "application", "'icoFoam'", "pic3d | lbm3d | vortex3d"});
+    expectMentions(
+        errorOf("application = icoFoam\nendTime = 1\n"),
+        {"system/controlDict:1", "application", "'icoFoam'", "pic3d | lbm3d | vortex3d"});
 }
 
 TEST(Dictionary, MissingRequiredKeyIsNamed) {
@@ -93,10 +95,8 @@ TEST(Dictionary, MissingRequiredKeyIsNamed) {
 TEST(Dictionary, OutOfRangeNamesTheRange) {
     expectMentions(errorOf("application = pic3d\nendTime = 1\ndeltaT = -1\n"),
                    {"system/controlDict:3", "deltaT", "'-1'", "> 0"});
-    expectMentions(errorOf("application = pic3d\nendTime = 1\nmaxCo = 1.5\n"),
-                   {"maxCo", "[0, 1]"});
-    expectMentions(errorOf("application = pic3d\nendTime = 1\ncells = 0 4 4\n"),
-                   {"cells", ">= 1"});
+    expectMentions(errorOf("application = pic3d\nendTime = 1\nmaxCo = 1.5\n"), {"maxCo", "[0, 1]"});
+    expectMentions(errorOf("application = pic3d\nendTime = 1\ncells = 0 4 4\n"), {"cells", ">= 1"});
     expectMentions(errorOf("application = pic3d\nendTime = nan\n"), {"endTime", "finite"});
 }
 
@@ -160,7 +160,8 @@ TEST(Dictionary, ErrorForALaterCheckNamesTheLine) {
 TEST(Dictionary, SectionNamesAreListed) {
     TempDir dir;
     writeText(dir.path / "d", "a = 1\n[region.ball]\nshape = sphere\n[region.box]\n");
-    EXPECT_EQ(Dictionary::sectionNames(dir.path / "d"), (std::vector<std::string>{"region.ball", "region.box"}));
+    EXPECT_EQ(Dictionary::sectionNames(dir.path / "d"),
+              (std::vector<std::string>{"region.ball", "region.box"}));
 }
 
 TEST(Dictionary, UsageListsEveryKeyWithDefault) {

@@ -1,0 +1,239 @@
+#include "diagnostics/Diagnostics.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/Loop.hpp"
+#include "spectral/Spectral.hpp"
+
+namespace fieldkit {
+
+std::vector<std::string> diagnosticsColumns(bool withOmega) {
+    std::vector<std::string> c{"mass",
+                               "momentum_x",
+                               "momentum_y",
+                               "momentum_z",
+                               "angularMomentum_x",
+                               "angularMomentum_y",
+                               "angularMomentum_z",
+                               "kineticEnergy",
+                               "enstrophy",
+                               "helicity",
+                               "dissipation",
+                               "maxDivergence"};
+    if (withOmega) c.push_back("maxDivergenceOmega");
+    return c;
+}
+
+std::vector<double> diagnosticsValues(const Diagnostics& d) {
+    std::vector<double> v{d.mass,
+                          d.momentum[0],
+                          d.momentum[1],
+                          d.momentum[2],
+                          d.angularMomentum[0],
+                          d.angularMomentum[1],
+                          d.angularMomentum[2],
+                          d.kineticEnergy,
+                          d.enstrophy,
+                          d.helicity,
+                          d.dissipation,
+                          d.maxDivergence};
+    if (d.maxDivergenceOmega) v.push_back(*d.maxDivergenceOmega);
+    return v;
+}
+
+std::string diagnosticsDefinitions(const Grid& grid) {
+    const Vec3 c = grid.centre();
+    std::ostringstream s;
+    s.precision(17);
+    s << "METHODS.md section 6: mass = sum m; momentum = sum m v; angularMomentum = sum m (x - "
+         "x_c) x v"
+         " (+ APIC affine part) about x_c = ("
+      << c[0] << " " << c[1] << " " << c[2]
+      << "); kineticEnergy = 1/2 sum m|v|^2 / sum m; enstrophy = 1/2 <|omega|^2>; helicity = "
+         "<u.omega>;"
+         " dissipation = 2 nu enstrophy; maxDivergence = max |div U| (central differences)";
+    return s.str();
+}
+
+namespace {
+
+double densityAt(const ScalarField* rho, double rho0, int i, int j, int k) {
+    return rho ? (*rho)(i, j, k) : rho0;
+}
+
+// d(component c)/d(axis a) at a cell, second-order central, one-sided second order at walls.
+double centralDerivative(const FieldView<const double>& v, const Grid& g, int c, int a, int i,
+                         int j, int k) {
+    const int n = g.cells(a);
+    const double h = g.spacing(a);
+    Index3 idx{i, j, k};
+    auto at = [&](int shift) {
+        Index3 q = idx;
+        q[a] += shift;
+        if (g.periodic(a)) q[a] = ((q[a] % n) + n) % n;
+        return v(q[0], q[1], q[2], c);
+    };
+    if (g.periodic(a)) return (at(1) - at(-1)) / (2 * h);
+    if (n == 1) return 0.0;
+    const int pos = idx[a];
+    if (n == 2) return pos == 0 ? (at(1) - at(0)) / h : (at(0) - at(-1)) / h;
+    if (pos == 0) return (-3 * at(0) + 4 * at(1) - at(2)) / (2 * h);
+    if (pos == n - 1) return (3 * at(0) - 4 * at(-1) + at(-2)) / (2 * h);
+    return (at(1) - at(-1)) / (2 * h);
+}
+
+} // namespace
+
+double gridMass(const Grid& g, const ScalarField* rho, double rho0) {
+    if (!rho) return rho0 * g.cellVolume() * double(g.cellCount());
+    return g.cellVolume() *
+           parallelSum(g.local(), [&](int i, int j, int k) { return (*rho)(i, j, k); });
+}
+
+Vec3 gridMomentum(const VectorField& U, const ScalarField* rho, double rho0) {
+    const auto u = U.view();
+    return U.grid().cellVolume() * parallelSum(U.interior(), [&](int i, int j, int k) -> Vec3 {
+               return densityAt(rho, rho0, i, j, k) *
+                      Vec3(u(i, j, k, 0), u(i, j, k, 1), u(i, j, k, 2));
+           });
+}
+
+Vec3 gridAngularMomentum(const VectorField& U, const ScalarField* rho, double rho0) {
+    const Grid& g = U.grid();
+    const Vec3 c = g.centre();
+    const auto u = U.view();
+    return g.cellVolume() * parallelSum(U.interior(), [&](int i, int j, int k) -> Vec3 {
+               const Vec3 r = g.minimumImage(g.cellCentre(i, j, k), c);
+               const Vec3 v(u(i, j, k, 0), u(i, j, k, 1), u(i, j, k, 2));
+               return densityAt(rho, rho0, i, j, k) * r.cross(v);
+           });
+}
+
+double gridKineticEnergy(const VectorField& U, const ScalarField* rho, double rho0) {
+    const auto u = U.view();
+    const double energy = parallelSum(U.interior(), [&](int i, int j, int k) {
+        const double s = u(i, j, k, 0) * u(i, j, k, 0) + u(i, j, k, 1) * u(i, j, k, 1) +
+                         u(i, j, k, 2) * u(i, j, k, 2);
+        return 0.5 * densityAt(rho, rho0, i, j, k) * s;
+    });
+    const double mass =
+        rho ? parallelSum(U.interior(), [&](int i, int j, int k) { return (*rho)(i, j, k); })
+            : rho0 * double(U.interior().count());
+    return energy / mass;
+}
+
+double enstrophyOf(const VectorField& omega) {
+    const auto w = omega.view();
+    const double s = parallelSum(omega.interior(), [&](int i, int j, int k) {
+        return w(i, j, k, 0) * w(i, j, k, 0) + w(i, j, k, 1) * w(i, j, k, 1) +
+               w(i, j, k, 2) * w(i, j, k, 2);
+    });
+    return 0.5 * s / double(omega.interior().count());
+}
+
+double helicityOf(const VectorField& U, const VectorField& omega) {
+    const auto u = U.view();
+    const auto w = omega.view();
+    const double s = parallelSum(U.interior(), [&](int i, int j, int k) {
+        return u(i, j, k, 0) * w(i, j, k, 0) + u(i, j, k, 1) * w(i, j, k, 1) +
+               u(i, j, k, 2) * w(i, j, k, 2);
+    });
+    return s / double(U.interior().count());
+}
+
+double maxCentralDivergence(const VectorField& v) {
+    const Grid& g = v.grid();
+    const auto view = v.view();
+    return parallelMax(v.interior(), [&](int i, int j, int k) {
+        double div = 0;
+        for (int a = 0; a < 3; ++a) div += centralDerivative(view, g, a, a, i, j, k);
+        return std::abs(div);
+    });
+}
+
+void centralCurl(const VectorField& u, VectorField& omega) {
+    const Grid& g = u.grid();
+    const auto view = u.view();
+    auto w = omega.view();
+    parallelFor(u.interior(), [&](int i, int j, int k) {
+        auto d = [&](int c, int a) { return centralDerivative(view, g, c, a, i, j, k); };
+        w(i, j, k, 0) = d(2, 1) - d(1, 2);
+        w(i, j, k, 1) = d(0, 2) - d(2, 0);
+        w(i, j, k, 2) = d(1, 0) - d(0, 1);
+    });
+}
+
+void vorticityOf(const VectorField& U, VectorField& omega, Spectral* spectral) {
+    const Grid& g = U.grid();
+    if (!g.fullyPeriodic()) {
+        centralCurl(U, omega);
+    } else if (spectral) {
+        spectral->curl(U, omega);
+    } else {
+        Spectral local(g, FftPlanner::estimate);
+        local.curl(U, omega);
+    }
+}
+
+double particleMass(const ParticleSet& p) {
+    return parallelSumN(p.size(), [&](std::size_t n) { return p.mass[n]; });
+}
+
+Vec3 particleMomentum(const ParticleSet& p) {
+    return parallelSumN(p.size(), [&](std::size_t n) -> Vec3 { return p.mass[n] * p.velocity(n); });
+}
+
+Vec3 particleAngularMomentum(const ParticleSet& p, const Grid& g, const InertiaOf& inertia) {
+    const Vec3 c = g.centre();
+    const bool affine = p.hasAffine() && inertia;
+    return parallelSumN(p.size(), [&](std::size_t n) -> Vec3 {
+        const Vec3 x = p.position(n);
+        Vec3 l = g.minimumImage(x, c).cross(p.velocity(n));
+        if (affine) {
+            // ℓ_p = ε : B_pᵀ with B_p = C_p D_p (METHODS §6)
+            const Mat3 B = p.affine(n) * inertia(x);
+            l += Vec3(B(2, 1) - B(1, 2), B(0, 2) - B(2, 0), B(1, 0) - B(0, 1));
+        }
+        return p.mass[n] * l;
+    });
+}
+
+double particleKineticEnergy(const ParticleSet& p) {
+    const double e = parallelSumN(
+        p.size(), [&](std::size_t n) { return 0.5 * p.mass[n] * p.velocity(n).squaredNorm(); });
+    const double m = particleMass(p);
+    return m > 0 ? e / m : 0.0;
+}
+
+Diagnostics computeDiagnostics(const DiagnosticsInput& in) {
+    const Grid& g = *in.grid;
+    const VectorField& U = *in.U;
+    Diagnostics d;
+    if (in.particles && in.particles->size() > 0) {
+        d.mass = particleMass(*in.particles);
+        d.momentum = particleMomentum(*in.particles);
+        d.angularMomentum = particleAngularMomentum(*in.particles, g, in.inertia);
+        d.kineticEnergy = particleKineticEnergy(*in.particles);
+    } else {
+        d.mass = gridMass(g, in.rho, in.rho0);
+        d.momentum = gridMomentum(U, in.rho, in.rho0);
+        d.angularMomentum = gridAngularMomentum(U, in.rho, in.rho0);
+        d.kineticEnergy = gridKineticEnergy(U, in.rho, in.rho0);
+    }
+    if (in.omega) {
+        d.enstrophy = enstrophyOf(*in.omega);
+        d.helicity = helicityOf(U, *in.omega);
+        d.maxDivergenceOmega = maxCentralDivergence(*in.omega);
+    } else {
+        VectorField omega(g, 3);
+        vorticityOf(U, omega, in.spectral);
+        d.enstrophy = enstrophyOf(omega);
+        d.helicity = helicityOf(U, omega);
+    }
+    d.dissipation = 2 * in.nu * d.enstrophy;
+    d.maxDivergence = maxCentralDivergence(U);
+    return d;
+}
+
+} // namespace fieldkit

@@ -1,0 +1,75 @@
+#pragma once
+// The diagnostics of METHODS §6, one definition for every binary: the solvers' in-run rows of
+// postProcessing/diagnostics.csv and the fieldDiagnostics utility both call computeDiagnostics.
+// Energies and enstrophy are volume averages per unit mass; mass, momentum and angular
+// momentum are totals. Angular momentum is taken about the box centre with minimum-image
+// separations.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Field.hpp"
+#include "core/Grid.hpp"
+#include "core/ParticleSet.hpp"
+#include "core/Vec3.hpp"
+
+namespace fieldkit {
+
+class Spectral;
+
+struct Diagnostics {
+    double mass = 0;
+    Vec3 momentum = Vec3::Zero();
+    Vec3 angularMomentum = Vec3::Zero();
+    double kineticEnergy = 0;
+    double enstrophy = 0;
+    double helicity = 0;
+    double dissipation = 0; // 2 nu enstrophy
+    double maxDivergence = 0;
+    std::optional<double> maxDivergenceOmega;
+};
+
+// Column names in CSV order (after "time"); maxDivergenceOmega only when withOmega.
+std::vector<std::string> diagnosticsColumns(bool withOmega);
+std::vector<double> diagnosticsValues(const Diagnostics& d);
+// The comment line stating the definitions, for the head of every diagnostics CSV.
+std::string diagnosticsDefinitions(const Grid& grid);
+
+// D_p of a particle at x (METHODS §1), for the affine part of APIC's angular momentum.
+using InertiaOf = std::function<Mat3(const Vec3& x)>;
+
+struct DiagnosticsInput {
+    const Grid* grid = nullptr;
+    const VectorField* U = nullptr;     // grid velocity (required)
+    const VectorField* omega = nullptr; // vorticity when the solver has one
+    const ScalarField* rho = nullptr;   // density field, else uniform rho0
+    double rho0 = 1;
+    double nu = 0;
+    const ParticleSet* particles = nullptr; // when set: mass, momenta and energy from particles
+    InertiaOf inertia;                      // with particles that carry C (APIC)
+    Spectral* spectral = nullptr;           // for the curl on a periodic grid (else made here)
+};
+
+Diagnostics computeDiagnostics(const DiagnosticsInput& in);
+
+// The pieces, for tests and solvers that need one of them.
+double gridMass(const Grid& g, const ScalarField* rho, double rho0);
+Vec3 gridMomentum(const VectorField& U, const ScalarField* rho, double rho0);
+Vec3 gridAngularMomentum(const VectorField& U, const ScalarField* rho, double rho0);
+double gridKineticEnergy(const VectorField& U, const ScalarField* rho, double rho0);
+double enstrophyOf(const VectorField& omega);                      // ½⟨|ω|²⟩
+double helicityOf(const VectorField& U, const VectorField& omega); // ⟨u·ω⟩
+// max |∇·v| by second-order central differences, one-sided (second order) at walls.
+double maxCentralDivergence(const VectorField& v);
+// ∇×u by the same central differences (for grids with walls, where no FFT applies).
+void centralCurl(const VectorField& u, VectorField& omega);
+// The vorticity METHODS §6 uses: spectral curl on a fully periodic grid, central elsewhere.
+void vorticityOf(const VectorField& U, VectorField& omega, Spectral* spectral);
+
+double particleMass(const ParticleSet& p);
+Vec3 particleMomentum(const ParticleSet& p);
+Vec3 particleAngularMomentum(const ParticleSet& p, const Grid& g, const InertiaOf& inertia);
+double particleKineticEnergy(const ParticleSet& p);
+
+} // namespace fieldkit

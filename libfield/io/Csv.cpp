@@ -1,0 +1,189 @@
+#include "io/Csv.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
+
+namespace fieldkit::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string joinColumns(const std::vector<std::string>& columns) {
+    std::string line;
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+        if (c) line += ',';
+        line += columns[c];
+    }
+    return line;
+}
+
+std::string readWholeFile(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string() + ": cannot read (" + std::strerror(errno) + ")");
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The first line not starting with '#', and whether the file ends with a complete line.
+struct ExistingCsv {
+    std::string header;
+    bool headerFound = false;
+    bool complete = false;
+};
+
+ExistingCsv inspect(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string() + ": cannot read (" + std::strerror(errno) + ")");
+    ExistingCsv csv;
+    for (std::string line; std::getline(in, line);) {
+        if (!line.empty() && line[0] == '#') continue;
+        csv.header = line;
+        csv.headerFound = true;
+        break;
+    }
+    in.clear();
+    in.seekg(-1, std::ios::end);
+    csv.complete = in.get() == '\n';
+    return csv;
+}
+
+// "# " before every line; a comment with newlines becomes several comment lines.
+std::string commentBlock(const std::vector<std::string>& comments) {
+    std::string text;
+    for (const auto& comment : comments) {
+        std::size_t start = 0;
+        do {
+            const std::size_t end = std::min(comment.find('\n', start), comment.size());
+            text.append("# ").append(comment, start, end - start).append("\n");
+            start = end + 1;
+        } while (start < comment.size());
+    }
+    return text;
+}
+
+bool keepTime(double t, double T) {
+    return t <= T || std::abs(t - T) <= 1e-12 * std::max(std::abs(t), std::abs(T));
+}
+
+} // namespace
+
+CsvWriter::CsvWriter(fs::path path, std::vector<std::string> columns,
+                     std::vector<std::string> commentLines)
+    : path_(std::move(path)), columns_(std::move(columns)) {
+    if (columns_.empty())
+        throw std::invalid_argument("CsvWriter: no columns for " + path_.string());
+    for (const auto& c : columns_)
+        if (c.find_first_of(",\n\r") != std::string::npos)
+            throw std::invalid_argument("CsvWriter: column name '" + c + "' of " + path_.string() +
+                                        " contains ',' or a newline");
+    const std::string header = joinColumns(columns_);
+
+    struct stat st {};
+    const bool fresh = ::stat(path_.c_str(), &st) != 0 || st.st_size == 0;
+    if (fresh) {
+        const std::string text = commentBlock(commentLines) + header + "\n";
+        if (!path_.parent_path().empty()) {
+            std::error_code ec;
+            fs::create_directories(path_.parent_path(), ec);
+            if (ec)
+                throw RunError(path_.parent_path().string() +
+                               ": cannot create directory: " + ec.message());
+        }
+        atomicWriteFile(path_, text);
+    } else {
+        const ExistingCsv existing = inspect(path_);
+        if (!existing.headerFound)
+            throw InputError(path_.string() + ": no header line, expected '" + header + "'");
+        if (existing.header != header)
+            throw InputError(path_.string() + ": header '" + printable(existing.header) +
+                             "' does not match the columns '" + header + "'");
+        if (!existing.complete)
+            throw InputError(path_.string() +
+                             ": last line is incomplete (an interrupted write); truncate the file "
+                             "to the restart time first");
+    }
+    fd_ = posix::open(path_, O_WRONLY | O_APPEND);
+}
+
+void CsvWriter::writeRow(const std::vector<double>& values) {
+    if (values.size() != columns_.size())
+        throw std::invalid_argument("CsvWriter: " + std::to_string(values.size()) +
+                                    " values for the " + std::to_string(columns_.size()) +
+                                    " columns of " + path_.string());
+    std::string line;
+    char buf[32];
+    for (std::size_t c = 0; c < values.size(); ++c) {
+        if (c) line += ',';
+        std::snprintf(buf, sizeof buf, "%.17g", values[c]);
+        line += buf;
+    }
+    line += '\n';
+    posix::writeAll(fd_.get(), path_, line);
+}
+
+void CsvWriter::flush() {
+    if (::fdatasync(fd_.get()) != 0) posix::throwErrno(path_, errno, "cannot fdatasync");
+}
+
+void truncateCsvAfter(const fs::path& csv, double T) {
+    const std::string text = readWholeFile(csv);
+    std::string kept;
+    kept.reserve(text.size());
+    bool headerSeen = false;
+    std::size_t lineNumber = 0;
+    for (std::size_t start = 0; start < text.size();) {
+        const std::size_t nl = text.find('\n', start);
+        if (nl == std::string::npos) break; // incomplete last line: an interrupted write
+        ++lineNumber;
+        const std::string_view line(text.data() + start, nl - start);
+        bool keep = true;
+        if (line.empty() || line[0] == '#') {
+        } else if (!headerSeen) {
+            headerSeen = true;
+        } else {
+            const std::string_view first = line.substr(0, line.find(','));
+            double t = 0;
+            const auto [ptr, ec] = std::from_chars(first.data(), first.data() + first.size(), t);
+            if (ec != std::errc() || ptr != first.data() + first.size())
+                throw InputError(csv.string() + ":" + std::to_string(lineNumber) +
+                                 ": first column '" + printable(std::string(first)) +
+                                 "' is not a number (expected the time)");
+            keep = keepTime(t, T);
+        }
+        if (keep) kept.append(text, start, nl + 1 - start);
+        start = nl + 1;
+    }
+    if (kept.size() != text.size()) atomicWriteFile(csv, kept);
+}
+
+void truncatePostProcessing(const fs::path& caseDir, double T) {
+    const fs::path post = caseDir / "postProcessing";
+    if (!fs::is_directory(post)) return;
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (fs::recursive_directory_iterator it(post, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (!name.empty() && name[0] == '.') {
+            if (it->is_directory()) it.disable_recursion_pending();
+            continue;
+        }
+        if (it->path().extension() == ".csv" && it->is_regular_file()) files.push_back(it->path());
+    }
+    if (ec) throw InputError(post.string() + ": cannot list directory (" + ec.message() + ")");
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) truncateCsvAfter(f, T);
+}
+
+} // namespace fieldkit::io

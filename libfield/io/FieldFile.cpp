@@ -1,0 +1,297 @@
+#include "io/FieldFile.hpp"
+
+#include <stdexcept>
+
+#include "io/Hdf5.hpp"
+#include "io/WriteFault.hpp"
+
+namespace fieldkit::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// How a field's interior maps onto its dataset: the block of the global dataset this process
+// owns, the block of the allocated buffer it comes from, and whether the components must be
+// interleaved through a packed buffer (the point-major (nz, ny, nx, n) layout).
+struct Layout {
+    h5::Dims fileDims, fileStart, fileCount;
+    h5::Dims memDims, memStart, memCount;
+    bool packed = false;
+};
+
+template <class T>
+Layout layoutOf(const Grid& grid, const Field<T>& f, bool componentMajor) {
+    const Box in = f.interior();
+    const Box all = f.allocated();
+    const auto nc = hsize_t(f.components());
+    const h5::Dims global{hsize_t(grid.cells(2)), hsize_t(grid.cells(1)), hsize_t(grid.cells(0))};
+    const h5::Dims start{hsize_t(in.lo[2]), hsize_t(in.lo[1]), hsize_t(in.lo[0])};
+    const h5::Dims count{hsize_t(in.size(2)), hsize_t(in.size(1)), hsize_t(in.size(0))};
+    const h5::Dims allocated{hsize_t(all.size(2)), hsize_t(all.size(1)), hsize_t(all.size(0))};
+    const h5::Dims offset{hsize_t(in.lo[2] - all.lo[2]), hsize_t(in.lo[1] - all.lo[1]),
+                          hsize_t(in.lo[0] - all.lo[0])};
+    auto prepend = [](hsize_t first, const h5::Dims& d) {
+        h5::Dims r{first};
+        r.insert(r.end(), d.begin(), d.end());
+        return r;
+    };
+    auto append = [](const h5::Dims& d, hsize_t last) {
+        h5::Dims r = d;
+        r.push_back(last);
+        return r;
+    };
+    Layout l;
+    if (componentMajor || nc == 1) { // the memory order itself: select, do not copy
+        l.fileDims = componentMajor ? prepend(nc, global) : global;
+        l.fileStart = componentMajor ? prepend(0, start) : start;
+        l.fileCount = componentMajor ? prepend(nc, count) : count;
+        l.memDims = prepend(nc, allocated);
+        l.memStart = prepend(0, offset);
+        l.memCount = prepend(nc, count);
+    } else {
+        l.fileDims = append(global, nc);
+        l.fileStart = append(start, 0);
+        l.fileCount = append(count, nc);
+        l.memDims = l.fileCount;
+        l.memStart = h5::Dims(4, 0);
+        l.memCount = l.fileCount;
+        l.packed = true;
+    }
+    return l;
+}
+
+// Interior cells, components innermost, as the point-major dataset stores them.
+template <class T>
+std::vector<T> pack(const Field<T>& f) {
+    const Box in = f.interior();
+    const int nc = f.components();
+    std::vector<T> out(std::size_t(in.count() * nc));
+    const auto v = f.view();
+    std::size_t n = 0;
+    for (int k = in.lo[2]; k <= in.hi[2]; ++k)
+        for (int j = in.lo[1]; j <= in.hi[1]; ++j)
+            for (int i = in.lo[0]; i <= in.hi[0]; ++i)
+                for (int c = 0; c < nc; ++c) out[n++] = v(i, j, k, c);
+    return out;
+}
+
+template <class T>
+void unpack(const std::vector<T>& packed, Field<T>& f) {
+    const Box in = f.interior();
+    const int nc = f.components();
+    const auto v = f.view();
+    std::size_t n = 0;
+    for (int k = in.lo[2]; k <= in.hi[2]; ++k)
+        for (int j = in.lo[1]; j <= in.hi[1]; ++j)
+            for (int i = in.lo[0]; i <= in.hi[0]; ++i)
+                for (int c = 0; c < nc; ++c) v(i, j, k, c) = packed[n++];
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+struct FieldFileWriter::Impl {
+    fs::path path;
+    h5::Context ctx;
+    Grid grid;
+    h5::Handle file;
+};
+
+FieldFileWriter::FieldFileWriter(const fs::path& path, const Grid& grid, const FileMeta& meta)
+    : impl_(std::make_unique<Impl>()) {
+    if (!(grid.local() == grid.global()))
+        throw std::logic_error("FieldFileWriter: " + path.string() +
+                               ": parallel (MPI-IO) writes are not implemented; the grid's local "
+                               "box must be the whole grid");
+    impl_->path = path;
+    impl_->ctx = {path.string(), false};
+    impl_->grid = grid;
+    impl_->file = h5::createFile(path);
+    h5::writeMeta(impl_->file.get(), impl_->ctx, grid, meta);
+}
+
+FieldFileWriter::~FieldFileWriter() = default;
+FieldFileWriter::FieldFileWriter(FieldFileWriter&&) noexcept = default;
+FieldFileWriter& FieldFileWriter::operator=(FieldFileWriter&&) noexcept = default;
+
+const fs::path& FieldFileWriter::path() const { return impl_->path; }
+
+template <class T>
+void FieldFileWriter::writeField(const std::string& name, const Field<T>& field,
+                                 bool componentMajor) {
+    const Impl& m = *impl_;
+    if (m.file.get() < 0)
+        throw std::logic_error("FieldFileWriter: " + m.path.string() + " is closed");
+    if (field.grid().cells() != m.grid.cells() || !(field.interior() == m.grid.local()))
+        throw std::invalid_argument("FieldFileWriter: field '" + name + "' for " + m.path.string() +
+                                    " is not on the file's grid");
+    const Layout l = layoutOf(m.grid, field, componentMajor);
+    std::vector<T> packed;
+    if (l.packed) packed = pack(field);
+    const h5::ElementType type = h5::elementType<T>();
+    h5::Handle dataset = h5::createDataset(m.file.get(), m.ctx, name, type, l.fileDims);
+    h5::Handle fileSpace = h5::selectBlock(l.fileDims, l.fileStart, l.fileCount);
+    h5::Handle memSpace = h5::selectBlock(l.memDims, l.memStart, l.memCount);
+    h5::write(dataset.get(), m.ctx, name, type.memory, memSpace.get(), fileSpace.get(),
+              l.packed ? packed.data() : field.data());
+    if (dataset.close() < 0) m.ctx.fail("dataset '" + name + "': cannot write"); // flushes chunks
+}
+
+void FieldFileWriter::write(const std::string& name, const Field<double>& field) {
+    writeField(name, field, false);
+}
+void FieldFileWriter::write(const std::string& name, const Field<float>& field) {
+    writeField(name, field, false);
+}
+void FieldFileWriter::write(const std::string& name, const Field<std::uint8_t>& field) {
+    writeField(name, field, false);
+}
+void FieldFileWriter::writeComponentMajor(const std::string& name, const Field<double>& field) {
+    writeField(name, field, true);
+}
+void FieldFileWriter::writeComponentMajor(const std::string& name, const Field<float>& field) {
+    writeField(name, field, true);
+}
+
+void FieldFileWriter::writeAttribute(const std::string& name, double value) {
+    beforeWrite(impl_->path);
+    h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {},
+                       &value);
+}
+void FieldFileWriter::writeAttribute(const std::string& name, std::int64_t value) {
+    beforeWrite(impl_->path);
+    h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_STD_I64LE, H5T_NATIVE_INT64, {},
+                       &value);
+}
+void FieldFileWriter::writeAttribute(const std::string& name, const std::string& value) {
+    beforeWrite(impl_->path);
+    h5::writeStringAttribute(impl_->file.get(), impl_->ctx, name, value);
+}
+void FieldFileWriter::writeAttribute(const std::string& name, const std::vector<double>& values) {
+    beforeWrite(impl_->path);
+    h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                       {values.size()}, values.data());
+}
+void FieldFileWriter::writeAttribute(const std::string& name,
+                                     const std::vector<std::uint64_t>& values) {
+    beforeWrite(impl_->path);
+    h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_STD_U64LE, H5T_NATIVE_UINT64,
+                       {values.size()}, values.data());
+}
+
+void FieldFileWriter::close() {
+    if (impl_->file.close() < 0) impl_->ctx.fail("cannot close HDF5 file");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct FieldFileReader::Impl {
+    fs::path path;
+    h5::Context ctx;
+    Grid expected;
+    h5::Handle file;
+    FileMeta meta;
+};
+
+FieldFileReader::FieldFileReader(const fs::path& path, const Grid& expected)
+    : impl_(std::make_unique<Impl>()) {
+    impl_->path = path;
+    impl_->ctx = {path.string(), true};
+    impl_->expected = expected;
+    impl_->file = h5::openFile(path);
+    impl_->meta = h5::readMeta(impl_->file.get(), impl_->ctx, expected);
+}
+
+FieldFileReader::~FieldFileReader() = default;
+FieldFileReader::FieldFileReader(FieldFileReader&&) noexcept = default;
+FieldFileReader& FieldFileReader::operator=(FieldFileReader&&) noexcept = default;
+
+const FileMeta& FieldFileReader::meta() const { return impl_->meta; }
+const fs::path& FieldFileReader::path() const { return impl_->path; }
+
+bool FieldFileReader::has(const std::string& name) const {
+    return h5::hasDataset(impl_->file.get(), impl_->ctx, name);
+}
+
+std::vector<std::string> FieldFileReader::datasets() const {
+    return h5::datasetNames(impl_->file.get(), impl_->ctx);
+}
+
+DatasetInfo FieldFileReader::info(const std::string& name) const {
+    const h5::Context& ctx = impl_->ctx;
+    if (!has(name)) ctx.fail("no dataset '" + name + "'");
+    h5::Handle dataset(H5Dopen2(impl_->file.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+    if (dataset.get() < 0) ctx.fail("dataset '" + name + "': cannot open");
+    h5::Handle type(H5Dget_type(dataset.get()), H5Tclose);
+    if (type.get() < 0) ctx.fail("dataset '" + name + "': cannot read type");
+    DatasetInfo info;
+    for (hsize_t d : h5::datasetDims(dataset.get())) info.dims.push_back(d);
+    const H5T_class_t c = H5Tget_class(type.get());
+    info.typeClass = c == H5T_FLOAT     ? DatasetInfo::Class::floating
+                     : c == H5T_INTEGER ? DatasetInfo::Class::integer
+                                        : DatasetInfo::Class::other;
+    info.elementSize = H5Tget_size(type.get());
+    return info;
+}
+
+template <class T>
+void FieldFileReader::readField(const std::string& name, Field<T>& out, bool componentMajor) const {
+    const Impl& m = *impl_;
+    if (out.grid().cells() != m.expected.cells() || !m.expected.global().contains(out.interior()))
+        throw std::invalid_argument("FieldFileReader: field for '" + name + "' of " +
+                                    m.path.string() + " is not on the expected grid");
+    const Layout l = layoutOf(m.expected, out, componentMajor);
+    const h5::ElementType type = h5::elementType<T>();
+    h5::Handle dataset = h5::openDataset(m.file.get(), m.ctx, name, type, l.fileDims);
+    h5::Handle fileSpace = h5::selectBlock(l.fileDims, l.fileStart, l.fileCount);
+    h5::Handle memSpace = h5::selectBlock(l.memDims, l.memStart, l.memCount);
+    if (!l.packed) {
+        h5::read(dataset.get(), m.ctx, name, type.memory, memSpace.get(), fileSpace.get(),
+                 out.data());
+        return;
+    }
+    std::vector<T> packed(std::size_t(out.interior().count() * out.components()));
+    h5::read(dataset.get(), m.ctx, name, type.memory, memSpace.get(), fileSpace.get(),
+             packed.data());
+    unpack(packed, out);
+}
+
+void FieldFileReader::read(const std::string& name, Field<double>& out) const {
+    readField(name, out, false);
+}
+void FieldFileReader::read(const std::string& name, Field<float>& out) const {
+    readField(name, out, false);
+}
+void FieldFileReader::read(const std::string& name, Field<std::uint8_t>& out) const {
+    readField(name, out, false);
+}
+void FieldFileReader::readComponentMajor(const std::string& name, Field<double>& out) const {
+    readField(name, out, true);
+}
+void FieldFileReader::readComponentMajor(const std::string& name, Field<float>& out) const {
+    readField(name, out, true);
+}
+
+bool FieldFileReader::hasAttribute(const std::string& name) const {
+    return h5::hasAttribute(impl_->file.get(), impl_->ctx, name);
+}
+void FieldFileReader::readAttribute(const std::string& name, double& out) const {
+    out = h5::readDoubles(impl_->file.get(), impl_->ctx, name, 1)[0];
+}
+void FieldFileReader::readAttribute(const std::string& name, std::int64_t& out) const {
+    out = h5::readInt64s(impl_->file.get(), impl_->ctx, name, 1)[0];
+}
+void FieldFileReader::readAttribute(const std::string& name, std::string& out) const {
+    out = h5::readString(impl_->file.get(), impl_->ctx, name);
+}
+void FieldFileReader::readAttribute(const std::string& name, std::vector<double>& out) const {
+    out = h5::readDoubles(impl_->file.get(), impl_->ctx, name, 0);
+}
+void FieldFileReader::readAttribute(const std::string& name,
+                                    std::vector<std::uint64_t>& out) const {
+    out = h5::readUInt64s(impl_->file.get(), impl_->ctx, name, 0);
+}
+
+} // namespace fieldkit::io

@@ -1,0 +1,55 @@
+#include "io/TimeDirectoryWriter.hpp"
+
+#include <cerrno>
+#include <stdexcept>
+#include <sys/stat.h>
+
+#include "io/Posix.hpp"
+#include "io/TimeName.hpp"
+#include "io/WriteFault.hpp"
+
+namespace fieldkit::io {
+
+namespace fs = std::filesystem;
+
+TimeDirectoryWriter::TimeDirectoryWriter(const fs::path& caseDir, double time, int precision)
+    : caseDir_(caseDir), name_(timeName(time, precision)), target_(caseDir_ / name_),
+      temp_(temporaryFor(target_)) {
+    std::error_code ignored;
+    fs::remove_all(path(), ignored); // left by a crashed process that had our pid
+    if (::mkdir(path().c_str(), 0777) != 0)
+        posix::throwErrno(path(), errno, "cannot create directory");
+}
+
+TimeDirectoryWriter::~TimeDirectoryWriter() {
+    if (committed_) return;
+    std::error_code ignored;
+    fs::remove_all(path(), ignored);
+}
+
+void TimeDirectoryWriter::commit() {
+    if (committed_) throw std::logic_error("TimeDirectoryWriter::commit called twice");
+    for (const auto& entry : fs::recursive_directory_iterator(path()))
+        if (entry.is_regular_file() || entry.is_directory()) posix::fsyncPath(entry.path());
+    posix::fsyncPath(path());
+
+    beforeWrite(target_);
+    if (!fs::exists(fs::symlink_status(target_))) {
+        posix::rename(path(), target_);
+    } else if (!posix::exchange(path(), target_)) {
+        // No atomic swap on this filesystem: a crash between the two renames loses this time
+        // (both versions stay behind as hidden temporaries) but never shows a partial one.
+        const LiveTemporary aside(temporaryFor(caseDir_ / (name_ + ".old")));
+        posix::rename(target_, aside.path());
+        posix::rename(path(), target_);
+        posix::rename(aside.path(), path());
+    }
+    posix::fsyncPath(caseDir_);
+    committed_ = true;
+
+    // The temporary now holds the replaced time, if there was one.
+    std::error_code ignored;
+    fs::remove_all(path(), ignored);
+}
+
+} // namespace fieldkit::io

@@ -1,0 +1,1 @@
+target_sources(field PRIVATE XdmfIndex.cpp)

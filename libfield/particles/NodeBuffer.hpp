@@ -1,0 +1,67 @@
+#pragma once
+// Grid values interleaved per node, all of a node's values in one SIMD value, so that a footprint
+// entry costs one vector load or update instead of one access per field component (compilers do
+// not find this vectorisation across the components on their own). Used inside the transfers;
+// nodes are numbered (k ny + j) nx + i over the whole grid.
+#include <cstdint>
+#include <memory>
+#include <type_traits>
+
+#include "core/Box.hpp"
+#include "core/Grid.hpp"
+#include "core/Loop.hpp"
+
+namespace fieldkit {
+
+// 4 and 8 doubles as one vector (the GCC and Clang vector extension): arithmetic is lane-wise,
+// a scalar operand is broadcast, v[l] reads lane l.
+using Simd4 = double __attribute__((vector_size(4 * sizeof(double))));
+using Simd8 = double __attribute__((vector_size(8 * sizeof(double))));
+
+template <int Lanes>
+using NodeValues = std::conditional_t<Lanes == 4, Simd4, Simd8>;
+
+// One value per grid node, allocated without initialisation so that the parallel loop filling
+// it is the only pass over it (and spreads the first-touch page faults over the threads).
+template <class V>
+class NodeBuffer {
+public:
+    explicit NodeBuffer(std::size_t n) : data_(new V[n]), size_(n) {}
+    std::size_t size() const { return size_; }
+    V* data() { return data_.get(); }
+    const V* data() const { return data_.get(); }
+    V& operator[](std::size_t n) { return data_[n]; }
+    const V& operator[](std::size_t n) const { return data_[n]; }
+
+private:
+    std::unique_ptr<V[]> data_;
+    std::size_t size_;
+};
+
+using NodeBuffer4 = NodeBuffer<Simd4>;
+using NodeBuffer8 = NodeBuffer<Simd8>;
+
+struct NodeNumbering {
+    int nx = 1;
+    std::int64_t nxy = 1;
+    explicit NodeNumbering(const Grid& g)
+        : nx(g.cells(0)), nxy(std::int64_t(g.cells(0)) * g.cells(1)) {}
+    std::int64_t operator()(int i, int j, int k) const {
+        return k * nxy + std::int64_t(j) * nx + i;
+    }
+};
+
+// A buffer over the whole grid with node (i, j, k) zeroed, then set by set(i, j, k, values).
+template <int Lanes, class F>
+NodeBuffer<NodeValues<Lanes>> makeNodeBuffer(const Grid& grid, F&& set) {
+    NodeBuffer<NodeValues<Lanes>> buffer(std::size_t(grid.cellCount()));
+    const NodeNumbering number(grid);
+    parallelFor(grid.global(), [&](int i, int j, int k) {
+        NodeValues<Lanes>& n = buffer[std::size_t(number(i, j, k))];
+        n = NodeValues<Lanes>{};
+        set(i, j, k, n);
+    });
+    return buffer;
+}
+
+} // namespace fieldkit

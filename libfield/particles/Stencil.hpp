@@ -1,0 +1,120 @@
+#pragma once
+// A particle's kernel footprint: the per-axis node indices, weights, weight derivatives and node
+// offsets x_i - x_p, computed once per particle and shared by every node of the footprint.
+//
+// Footprint rules (METHODS §0):
+// - Periodic axes: each footprint entry's node index is wrapped modulo n on its own, for any
+//   n >= 1 (with n = 1 every entry lands on node 0). The offset x_i - x_p is that of the entry,
+//   i.e. of the unwrapped node position, never a node's minimum image.
+// - Wall (non-periodic) axes: entries outside the grid are dropped: their weight and derivative
+//   are zero and their node index is 0, so loops need no branch. Near a wall the weights then no
+//   longer sum to one (pic3d is periodic-only for now).
+// - Positions: on a periodic axis any position is accepted and taken modulo the box; on a wall
+//   axis a position outside the box is treated as lying on the nearest face. NaN goes to the
+//   origin so that a bad particle cannot index out of bounds (its NaN values still propagate).
+#include <cmath>
+
+#include "core/Grid.hpp"
+
+namespace fieldkit {
+
+// One axis of the grid as the stencil code needs it.
+struct StencilAxis {
+    double origin = 0.0;
+    double spacing = 1.0;
+    double invSpacing = 1.0;
+    double sMax = 0.0; // the largest double below n
+    int n = 1;
+    bool periodic = true;
+    bool wrapsOnce = true; // periodic with n >= 4: a footprint entry wraps at most once
+
+    // s = (x - origin)/dx brought into [0, n) as described above.
+    double coordinate(double x) const {
+        double s = (x - origin) * invSpacing;
+        if (s >= 0.0 && s < n) return s;
+        if (periodic) {
+            s -= n * std::floor(s / n);
+            if (s >= n) s -= n; // round-off of the line above can land exactly on n
+        } else {
+            s = s < sMax ? s : sMax;
+        }
+        return s >= 0.0 ? s : 0.0; // also catches NaN
+    }
+    // The cell holding s, for s from coordinate().
+    static int cell(double s) { return int(s); }
+    // The grid node of footprint entry i, or -1 when it is dropped (off a wall axis).
+    int node(int i) const {
+        if (periodic) {
+            while (i < 0) i += n;
+            while (i >= n) i -= n;
+            return i;
+        }
+        return i >= 0 && i < n ? i : -1;
+    }
+};
+
+struct StencilGrid {
+    StencilAxis axis[3];
+
+    explicit StencilGrid(const Grid& grid) {
+        for (int a = 0; a < 3; ++a) {
+            StencilAxis& ax = axis[a];
+            ax.origin = grid.origin()[a];
+            ax.spacing = grid.spacing(a);
+            ax.invSpacing = 1.0 / grid.spacing(a);
+            ax.n = grid.cells(a);
+            ax.sMax = std::nextafter(double(ax.n), 0.0);
+            ax.periodic = grid.periodic(a);
+            ax.wrapsOnce = ax.periodic && ax.n >= 4;
+        }
+    }
+};
+
+template <int Width>
+struct Stencil {
+    static constexpr int width = Width;
+    int base[3];             // unwrapped index of the first footprint entry on each axis
+    int node[3][Width];      // grid index of each entry (wrapped; 0 where dropped)
+    double w[3][Width];      // 1D weights; w_ip = w[0][a] w[1][b] w[2][c]
+    double dw[3][Width];     // d w / d x_p per axis (1/length), filled when asked for
+    double offset[3][Width]; // x_i - x_p of each entry, unwrapped
+    double fraction[3];      // t = (x_p - x_base)/dx per axis
+};
+
+// Fills st for a particle at (x, y, z). Gradient selects whether dw is computed.
+template <class Kernel, bool Gradient = false>
+inline void computeStencil(const StencilGrid& g, const double (&x)[3], Stencil<Kernel::width>& st) {
+    constexpr int W = Kernel::width;
+    for (int d = 0; d < 3; ++d) {
+        const StencilAxis& ax = g.axis[d];
+        const double s = ax.coordinate(x[d]);
+        const int base = Kernel::base(s);
+        const double t = s - 0.5 - base;
+        st.base[d] = base;
+        st.fraction[d] = t;
+        Kernel::weights(t, st.w[d]);
+        if constexpr (Gradient) {
+            Kernel::derivatives(t, st.dw[d]);
+            for (int a = 0; a < W; ++a) st.dw[d][a] *= ax.invSpacing;
+        }
+        for (int a = 0; a < W; ++a) st.offset[d][a] = (a - t) * ax.spacing;
+        if (ax.wrapsOnce) { // the common case, branch-free
+            const int first = base < 0 ? base + ax.n : base;
+            for (int a = 0; a < W; ++a) {
+                const int i = first + a;
+                st.node[d][a] = i >= ax.n ? i - ax.n : i;
+            }
+        } else {
+            for (int a = 0; a < W; ++a) {
+                const int i = ax.node(base + a);
+                st.node[d][a] = i < 0 ? 0 : i;
+                if (i < 0) {
+                    st.w[d][a] = 0.0;
+                    if constexpr (Gradient) st.dw[d][a] = 0.0;
+                }
+            }
+        }
+    }
+}
+
+} // namespace fieldkit

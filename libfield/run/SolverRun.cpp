@@ -1,0 +1,85 @@
+#include "run/SolverRun.hpp"
+
+#include <cmath>
+
+#include "io/Csv.hpp"
+#include "io/TimeDirectoryWriter.hpp"
+#include "io/TimeName.hpp"
+#include "output/XdmfIndex.hpp"
+#include "run/Signals.hpp"
+
+namespace fieldkit {
+
+io::TimeEntry findStartTime(const Case& c) {
+    const auto& control = c.control();
+    if (control.startFromLatest) {
+        auto latest = io::latestTime(c.dir());
+        if (!latest)
+            throw InputError(c.dir().string() +
+                             ": no time directory to start from (startFrom = latestTime); run "
+                             "setFields first");
+        return *latest;
+    }
+    const std::string name = io::timeName(control.startTime, control.timePrecision);
+    for (const auto& t : io::listTimes(c.dir()))
+        if (t.name == name ||
+            std::abs(t.value - control.startTime) <= 1e-12 * std::max(1.0, std::abs(t.value)))
+            return t;
+    throw c.controlDict().error("startTime",
+                                "a time with a directory " + (c.dir() / name).string() +
+                                    " (run setFields first, or startFrom = latestTime)");
+}
+
+SolverRun::SolverRun(const Case& c, std::string solver, Log& log)
+    : case_(&c), solver_(std::move(solver)), log_(&log) {
+    io::removeStaleTemporaries(c.dir());
+    start_ = findStartTime(c);
+    restarted_ = start_.value > c.control().startTime;
+    // Rows after the start time belong to a run being replaced.
+    io::truncatePostProcessing(c.dir(), start_.value);
+    installStopHandlers();
+}
+
+void SolverRun::startClock(double time, std::int64_t step) {
+    clock_ = std::make_unique<TimeControl>(case_->control(), time, step);
+    progress_ = std::make_unique<ProgressBar>(time, case_->control().endTime);
+}
+
+io::FileMeta SolverRun::metaNow() const {
+    io::FileMeta meta;
+    meta.time = clock_->time();
+    meta.step = clock_->step();
+    meta.solver = solver_;
+    return meta;
+}
+
+void SolverRun::writeTime(const FileWriter& writeFiles) {
+    io::TimeDirectoryWriter writer(case_->dir(), clock_->time(), case_->control().timePrecision);
+    writeFiles(writer.path(), metaNow());
+    writer.commit();
+    writeXdmfIndex(case_->dir(), case_->grid());
+}
+
+void SolverRun::reportStep(const std::string& summary, bool written) {
+    if (written) {
+        if (progress_) progress_->finish();
+        log_->time(io::timeName(clock_->time(), case_->control().timePrecision));
+        log_->info(summary);
+        log_->executionTime();
+        progress_ =
+            std::make_unique<ProgressBar>(case_->control().startTime, case_->control().endTime);
+    }
+    if (progress_) progress_->update(clock_->time());
+}
+
+void SolverRun::finish(const std::string& closing) {
+    if (progress_) progress_->finish();
+    if (stopRequested())
+        log_->info("Stopped by signal: wrote time " +
+                   io::timeName(clock_->time(), case_->control().timePrecision));
+    if (!closing.empty()) log_->info(closing);
+    log_->executionTime();
+    log_->end();
+}
+
+} // namespace fieldkit

@@ -1,0 +1,28 @@
+#pragma once
+// system/pic3dDict: the transfer scheme, kernel, seeding, advection and projection of pic3d.
+#include <cstdint>
+
+#include "case/Case.hpp"
+#include "particles/Interpolation.hpp"
+#include "particles/Kernels.hpp"
+#include "particles/Transfer.hpp"
+
+namespace fieldkit::pic3d {
+
+enum class Projection { spectral, centralDifference, none };
+
+struct Settings {
+    TransferScheme transfer = TransferScheme::apic;
+    double flipRatio = 0.97;
+    KernelType kernel = KernelType::quadratic;
+    int particlesPerCell = 8;
+    std::uint64_t seed = 1;
+    AdvectionScheme advection = AdvectionScheme::rk2;
+    Projection projection = Projection::spectral;
+    int diagnosticsInterval = 1;
+};
+
+DictionarySchema pic3dDictSchema();
+Settings readSettings(const Case& c);
+
+} // namespace fieldkit::pic3d
