@@ -5,7 +5,7 @@ target_include_directories(field PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(field
   PUBLIC OpenMP::OpenMP_CXX MPI::MPI_CXX Eigen3::Eigen
   PUBLIC Boost::program_options PRIVATE PkgConfig::FFTW3 ${FFTW3_THREADS_LIB} ${FFTW3_MPI_LIB}
-          HDF5::HDF5)
+          HDF5::HDF5 ${VTK_LIBRARIES})
 set_target_properties(field PROPERTIES OUTPUT_NAME field LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_subdirectory(core)
@@ -16,3 +16,8 @@ add_subdirectory(particles)
 add_subdirectory(case)
 add_subdirectory(run)
 add_subdirectory(output)
+foreach(module initial lbm vortex)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,1 +1,5 @@
-add_subdirectory(pic3d)
+foreach(solver pic3d lbm3d vortex3d)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${solver}/CMakeLists.txt)
+    add_subdirectory(${solver})
+  endif()
+endforeach()

@@ -1,1 +1,5 @@
-# Utility executables
+foreach(utility setFields fieldDiagnostics toVTK plotDiagnostics plotSlice)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${utility}/CMakeLists.txt)
+    add_subdirectory(${utility})
+  endif()
+endforeach()

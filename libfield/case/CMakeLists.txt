@@ -1,1 +1,1 @@
-target_sources(field PRIVATE Case.cpp CommandLine.cpp Dictionary.cpp)
+target_sources(field PRIVATE Case.cpp CommandLine.cpp Dictionary.cpp Pic3dDict.cpp)

@@ -118,6 +118,11 @@ std::string Case::name() const {
     return abs.filename().string();
 }
 
+std::filesystem::path Case::fftwWisdomFile() const {
+    std::filesystem::create_directories(dir_ / "constant");
+    return dir_ / "constant" / "fftwWisdom";
+}
+
 Dictionary Case::read(const DictionarySchema& schema, bool allowMissing) const {
     return Dictionary::read(dir_, schema, commandLine_->overridesOf(schema.name()), allowMissing);
 }

@@ -52,6 +52,10 @@ public:
     Dictionary read(const DictionarySchema& schema, bool allowMissing = false) const;
 
     std::filesystem::path postProcessing() const { return dir_ / "postProcessing"; }
+    // constant/fftwWisdom (constant/ is created when missing): the FFTW plans of the case, kept so
+    // that a restart plans the same transforms.
+    std::filesystem::path fftwWisdomFile() const;
+    bool fftwMeasure() const { return control_.fftwPlanner == "measure"; }
 
 private:
     const CommandLine* commandLine_;

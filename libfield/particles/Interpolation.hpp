@@ -15,7 +15,8 @@ namespace fieldkit {
 // u at one point. For many points use the bulk form, which reorders u once for fast gathers.
 Vec3 interpolate(const VectorField& u, KernelType kernel, const Vec3& x);
 
-// values[c][q] = u_c at (x[0][q], x[1][q], x[2][q]); values is resized to match x.
+// values[c][q] = u_c at (x[0][q], x[1][q], x[2][q]); values is resized to match x and must not
+// be x itself.
 void interpolate(const VectorField& u, KernelType kernel,
                  const std::array<std::vector<double>, 3>& x,
                  std::array<std::vector<double>, 3>& values);
@@ -26,8 +27,9 @@ enum class AdvectionScheme {
     rk3,          // Shu–Osher SSP-RK3 through the grid velocity
 };
 
-// Moves the particles one step and wraps them into the box on periodic axes. u and kernel are
-// read by rk2 and rk3 only; stage positions are not wrapped (the gather wraps its footprint).
+// Moves the particles one step and wraps them into the box of u's grid on periodic axes. u's
+// values and kernel are read by rk2 and rk3 only; stage positions are not wrapped (the gather
+// takes any position modulo the box).
 void advect(ParticleSet& p, AdvectionScheme scheme, double dt, const VectorField& u,
             KernelType kernel);
 

@@ -7,8 +7,9 @@
 //   n >= 1 (with n = 1 every entry lands on node 0). The offset x_i - x_p is that of the entry,
 //   i.e. of the unwrapped node position, never a node's minimum image.
 // - Wall (non-periodic) axes: entries outside the grid are dropped: their weight and derivative
-//   are zero and their node index is 0, so loops need no branch. Near a wall the weights then no
-//   longer sum to one (pic3d is periodic-only for now).
+//   are zero and their node index is clamped to the nearest grid node, so loops need no branch
+//   and a footprint never touches nodes beyond its own (which the race-free particle-to-grid
+//   relies on). Near a wall the weights then no longer sum to one (pic3d is periodic-only).
 // - Positions: on a periodic axis any position is accepted and taken modulo the box; on a wall
 //   axis a position outside the box is treated as lying on the nearest face. NaN goes to the
 //   origin so that a bad particle cannot index out of bounds (its NaN values still propagate).
@@ -74,11 +75,10 @@ template <int Width>
 struct Stencil {
     static constexpr int width = Width;
     int base[3];             // unwrapped index of the first footprint entry on each axis
-    int node[3][Width];      // grid index of each entry (wrapped; 0 where dropped)
+    int node[3][Width];      // grid index of each entry (wrapped; clamped where dropped)
     double w[3][Width];      // 1D weights; w_ip = w[0][a] w[1][b] w[2][c]
     double dw[3][Width];     // d w / d x_p per axis (1/length), filled when asked for
     double offset[3][Width]; // x_i - x_p of each entry, unwrapped
-    double fraction[3];      // t = (x_p - x_base)/dx per axis
 };
 
 // Fills st for a particle at (x, y, z). Gradient selects whether dw is computed.
@@ -91,7 +91,6 @@ inline void computeStencil(const StencilGrid& g, const double (&x)[3], Stencil<K
         const int base = Kernel::base(s);
         const double t = s - 0.5 - base;
         st.base[d] = base;
-        st.fraction[d] = t;
         Kernel::weights(t, st.w[d]);
         if constexpr (Gradient) {
             Kernel::derivatives(t, st.dw[d]);
@@ -107,7 +106,7 @@ inline void computeStencil(const StencilGrid& g, const double (&x)[3], Stencil<K
         } else {
             for (int a = 0; a < W; ++a) {
                 const int i = ax.node(base + a);
-                st.node[d][a] = i < 0 ? 0 : i;
+                st.node[d][a] = i >= 0 ? i : base + a < 0 ? 0 : ax.n - 1;
                 if (i < 0) {
                     st.w[d][a] = 0.0;
                     if constexpr (Gradient) st.dw[d][a] = 0.0;

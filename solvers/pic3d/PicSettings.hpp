@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "case/Case.hpp"
+#include "case/SolverDictionaries.hpp"
 #include "particles/Interpolation.hpp"
 #include "particles/Kernels.hpp"
 #include "particles/Transfer.hpp"
@@ -22,7 +23,6 @@ struct Settings {
     int diagnosticsInterval = 1;
 };
 
-DictionarySchema pic3dDictSchema();
 Settings readSettings(const Case& c);
 
 } // namespace fieldkit::pic3d

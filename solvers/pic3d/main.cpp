@@ -80,11 +80,9 @@ int main(int argc, char* argv[]) {
 
         std::unique_ptr<Spectral> spectral;
         if (grid.fullyPeriodic())
-            spectral = std::make_unique<Spectral>(grid,
-                                                  pcase.control().fftwPlanner == "estimate"
-                                                      ? FftPlanner::estimate
-                                                      : FftPlanner::measure,
-                                                  pcase.dir() / "constant" / "fftwWisdom");
+            spectral = std::make_unique<Spectral>(
+                grid, pcase.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate,
+                pcase.fftwWisdomFile());
         else if (physics.nu > 0)
             throw InputError(
                 (pcase.dir() / "constant/physicalProperties").string() +

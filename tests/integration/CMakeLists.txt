@@ -1,1 +1,24 @@
-# Integration tests run the binaries on small cases (label: integration).
+# Integration tests run the binaries on small cases (label: integration; `long` for the slow
+# validation runs that scripts/test skips). Scripts get the binaries' folder as FIELDKIT_BIN
+# and a scratch folder as FIELDKIT_SCRATCH.
+function(fieldkit_integration_test name script)
+  cmake_parse_arguments(ARG "LONG" "TIMEOUT" "ARGS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  set(label integration)
+  if(ARG_LONG)
+    set(label long)
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -E env FIELDKIT_BIN=${CMAKE_BINARY_DIR}/bin
+                   FIELDKIT_SOURCE=${PROJECT_SOURCE_DIR}
+                   FIELDKIT_SCRATCH=${CMAKE_BINARY_DIR}/scratch/${name} OMP_NUM_THREADS=2
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARG_ARGS})
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${ARG_TIMEOUT})
+endfunction()
+
+# One file per area, owned by whoever works on it.
+foreach(area pic3d setfields utilities lbm3d vortex3d reliability mpi)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
+endforeach()

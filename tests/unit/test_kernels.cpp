@@ -203,6 +203,10 @@ TEST(Footprint, PeriodicEntriesWrapAndWallEntriesAreDropped) {
     EXPECT_EQ(st.node[1][1], 5);
     EXPECT_EQ(st.node[2][3], 1); // base 0, entries 0 1 2 3 -> 0 1 0 1 on two cells
     EXPECT_EQ(st.node[2][2], 0);
+    // Next to the upper wall the dropped entry points at the last node, inside the footprint.
+    const auto upper = stencilAt<CubicBSpline>(g, Vec3(5.9, 3.0, 1.0));
+    EXPECT_EQ(upper.w[0][3], 0.0);
+    EXPECT_EQ(upper.node[0][3], 5);
     // Offsets are those of the unwrapped entries, never a minimum image.
     EXPECT_NEAR(st.offset[1][0], -2.0 + 0.5 - 0.2, 1e-15);
     EXPECT_NEAR(st.offset[2][3], 3.5 - 1.9, 1e-15);

@@ -6,6 +6,7 @@
 // undifferentiated ones with 1e-13 · |field|: 10-100 times the observed round-off, and
 // 10^10 times smaller than any discretisation error these tests could confuse with it.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstring>
@@ -594,8 +595,19 @@ TEST(SpectralFields, IsMovable) {
 
 // --- wisdom ----------------------------------------------------------------------------------
 
+// Pins the OpenMP thread count for one scope.
+struct OmpThreads {
+    int saved = omp_get_max_threads();
+    explicit OmpThreads(int n) { omp_set_num_threads(n); }
+    ~OmpThreads() { omp_set_num_threads(saved); }
+};
+
 TEST(SpectralWisdom, FileRoundTripGivesBitIdenticalResults) {
     namespace fs = std::filesystem;
+    // One thread: FFTW_MEASURE times thousands of candidate executions, and threaded ones stall
+    // for seconds on an oversubscribed machine (a CI box running tests in parallel). The file
+    // round trip does not depend on the thread count.
+    const OmpThreads single(1);
     const fs::path dir =
         fs::temp_directory_path() / ("fieldkit_wisdom_" + std::to_string(::getpid()));
     fs::remove_all(dir);

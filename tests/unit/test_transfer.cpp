@@ -131,6 +131,46 @@ TEST(ParticleToGrid, ConservesMassAndMomentumForEveryKernelWithAndWithoutAffine)
         }
 }
 
+TEST(ParticleToGrid, TwoDimensionalGridWithOneCellAxisConservesMassMomentumAndSpin) {
+    // A 2D case (cells N N 1): every footprint entry wraps onto the single z layer. Mass and
+    // momentum are still conserved, and so is the angular momentum about z, whose lever arms
+    // and affine part involve x and y only.
+    const Grid g({16, 12, 1}, Vec3::Zero(), Vec3(1.6, 1.2, 0.1));
+    const ParticleSet start = randomParticles(g, 10000, 14, 0.0);
+    ParticleSet inner; // positions clear of the x and y faces, any z
+    inner.enableAffine();
+    for (std::size_t q = 0; q < start.size(); ++q) {
+        const Vec3 x = start.position(q);
+        if (x[0] < 0.3 || x[0] > 1.3 || x[1] < 0.3 || x[1] > 0.9) continue;
+        inner.push_back(x, start.velocity(q), start.mass[q]);
+        inner.setAffine(inner.size() - 1, start.affine(q));
+    }
+    const Vec3 xc(0.7, 0.4, 0.05);
+    for (KernelType k : allKernels) {
+        SCOPED_TRACE(toString(k));
+        ParticleSet p = inner;
+        ScalarField m = makeScalarField(g);
+        VectorField mv = makeVectorField(g), u = makeVectorField(g);
+        const Totals before = particleAngularMomentum(p, k, g, xc, true);
+        particleToGridMomentum(p, k, true, m, mv);
+        double mass = 0.0, gridMass = 0.0;
+        for (double mp : p.mass) mass += mp;
+        Vec3 gridMomentum = Vec3::Zero();
+        loopSerial(g.global(), [&](int i, int j, int kk) {
+            gridMass += m(i, j, kk);
+            gridMomentum += Vec3(mv(i, j, kk, 0), mv(i, j, kk, 1), mv(i, j, kk, 2));
+        });
+        const Totals momentum = particleMomentum(p);
+        EXPECT_NEAR(gridMass, mass, relTol * mass);
+        expectClose(gridMomentum, momentum.value, momentum.magnitude, "momentum");
+        EXPECT_NEAR(gridAngularMomentum(mv, xc)[2], before.value[2], relTol * before.magnitude);
+        velocityFromMomentum(m, mv, u);
+        gridToParticle(p, k, TransferScheme::apic, 0.0, u, u);
+        const Totals after = particleAngularMomentum(p, k, g, xc, true);
+        EXPECT_NEAR(after.value[2], before.value[2], relTol * before.magnitude);
+    }
+}
+
 TEST(ParticleToGrid, VelocityIsMomentumOverMassAndZeroWhereNoMass) {
     const Grid g({16, 16, 16}, Vec3::Zero(), Vec3::Ones());
     ParticleSet p;

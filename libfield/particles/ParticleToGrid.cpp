@@ -1,0 +1,146 @@
+// Particle to grid (METHODS §2 step 2): m_i and (mv)_i accumulated into one interleaved node
+// buffer, race-free by slab colouring (particles/SlabPlan.hpp), then written to the fields.
+#include "particles/Transfer.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+
+#include "core/Loop.hpp"
+#include "particles/FieldChecks.hpp"
+#include "particles/NodeBuffer.hpp"
+#include "particles/SlabPlan.hpp"
+#include "particles/Stencil.hpp"
+
+namespace fieldkit {
+
+namespace {
+
+using Node4 = NodeValues<4>;
+
+// Adds the particles of one slab to the interleaved (m, mv) node buffer. Node (a, b, c)
+// receives wz wy wx m (v + C (x_i - x_p)) with C (x_i - x_p) = Σ_e C[:, e] offset_e, so the
+// z and y parts are formed once per plane and row and the x part once per particle: the
+// innermost loop is two 4-wide multiply-adds per footprint node.
+template <class K, bool Affine>
+void scatterParticles(const ParticleSet& p, const SlabPlan& plan, int slab, const StencilGrid& g,
+                      const NodeNumbering& number, Node4* acc) {
+    constexpr int W = K::width;
+    const double* x0 = p.x[0].data();
+    const double* x1 = p.x[1].data();
+    const double* x2 = p.x[2].data();
+    const double* v0 = p.v[0].data();
+    const double* v1 = p.v[1].data();
+    const double* v2 = p.v[2].data();
+    const double* mass = p.mass.data();
+    for (std::size_t q = plan.begin[std::size_t(slab)]; q < plan.begin[std::size_t(slab) + 1];
+         ++q) {
+        const std::size_t i = plan.particle(q);
+        Stencil<W> st;
+        computeStencil<K>(g, {x0[i], x1[i], x2[i]}, st);
+        const double m = mass[i];
+        const Node4 mv = {m, m * v0[i], m * v1[i], m * v2[i]};
+        Node4 mc[3] = {}; // column e of m C_p, lane 0 (mass) zero
+        if constexpr (Affine)
+            for (int e = 0; e < 3; ++e)
+                mc[e] = Node4{0.0, p.C[std::size_t(e)][i], p.C[std::size_t(3 + e)][i],
+                              p.C[std::size_t(6 + e)][i]} *
+                        m;
+        Node4 xPart[W]; // wx (m C[:, 0] offset_x), or wx m v without the affine term
+        for (int a = 0; a < W; ++a)
+            xPart[a] = Affine ? (st.w[0][a] * st.offset[0][a]) * mc[0] : st.w[0][a] * mv;
+        for (int c = 0; c < W; ++c) {
+            const std::int64_t oz = st.node[2][c] * number.nxy;
+            const Node4 qz = mv + mc[2] * st.offset[2][c];
+            for (int b = 0; b < W; ++b) {
+                Node4* row = acc + oz + st.node[1][b] * number.nx;
+                const double wyz = st.w[2][c] * st.w[1][b];
+                const Node4 qyz = qz + mc[1] * st.offset[1][b];
+                for (int a = 0; a < W; ++a)
+                    row[st.node[0][a]] += wyz * (Affine ? st.w[0][a] * qyz + xPart[a] : xPart[a]);
+            }
+        }
+    }
+}
+
+template <class K, bool Affine>
+void scatterAll(const ParticleSet& p, const StencilGrid& g, const NodeNumbering& number,
+                Node4* acc) {
+    const SlabPlan plan = planSlabs(p, g);
+    for (int colour = 0; colour < 2; ++colour) {
+#pragma omp parallel for schedule(dynamic, 1)
+        for (int s = colour; s < plan.slabs; s += 2)
+            scatterParticles<K, Affine>(p, plan, s, g, number, acc);
+    }
+}
+
+// m_i and (mv)_i of every node, interleaved.
+NodeBuffer4 accumulate(const ParticleSet& p, KernelType kernel, bool withAffine, const Grid& grid) {
+    if (withAffine && !p.hasAffine())
+        throw std::invalid_argument("particleToGrid: withAffine needs particles carrying C_p");
+    const StencilGrid g(grid);
+    const NodeNumbering number(grid);
+    NodeBuffer4 acc = makeNodeBuffer<4>(grid, [](int, int, int, Node4&) {});
+    withBSpline(kernel, [&](auto k) {
+        using K = decltype(k);
+        if (withAffine)
+            scatterAll<K, true>(p, g, number, acc.data());
+        else
+            scatterAll<K, false>(p, g, number, acc.data());
+    });
+    return acc;
+}
+
+// Writes m_i, and (mv)_i or v_i = (mv)_i / m_i (0 where m_i = 0), into the fields.
+void writeNodes(const NodeBuffer4& acc, bool asVelocity, ScalarField& gridMass,
+                VectorField& gridVector) {
+    const Grid& grid = gridVector.grid();
+    const NodeNumbering number(grid);
+    if (gridMass.ghosts() > 0) gridMass.fill(0.0);
+    if (gridVector.ghosts() > 0) gridVector.fill(0.0);
+    const auto m = gridMass.view();
+    const auto u = gridVector.view();
+    parallelFor(grid.global(), [&](int i, int j, int k) {
+        const Node4& n = acc[std::size_t(number(i, j, k))];
+        m(i, j, k) = n[0];
+        for (int c = 0; c < 3; ++c)
+            u(i, j, k, c) = !asVelocity ? n[c + 1] : n[0] > 0.0 ? n[c + 1] / n[0] : 0.0;
+    });
+}
+
+void requireTransferFields(const ScalarField& gridMass, const VectorField& gridVector) {
+    requireWholeGrid(gridVector, 3, gridVector.grid(), "particleToGrid: momentum or velocity");
+    requireWholeGrid(gridMass, 1, gridVector.grid(), "particleToGrid: mass");
+}
+
+} // namespace
+
+void particleToGridMomentum(const ParticleSet& p, KernelType kernel, bool withAffine,
+                            ScalarField& gridMass, VectorField& gridMomentum) {
+    requireTransferFields(gridMass, gridMomentum);
+    writeNodes(accumulate(p, kernel, withAffine, gridMomentum.grid()), false, gridMass,
+               gridMomentum);
+}
+
+void particleToGrid(const ParticleSet& p, KernelType kernel, bool withAffine, ScalarField& gridMass,
+                    VectorField& gridVelocity) {
+    requireTransferFields(gridMass, gridVelocity);
+    writeNodes(accumulate(p, kernel, withAffine, gridVelocity.grid()), true, gridMass,
+               gridVelocity);
+}
+
+void velocityFromMomentum(const ScalarField& gridMass, const VectorField& gridMomentum,
+                          VectorField& gridVelocity) {
+    const Grid& grid = gridMomentum.grid();
+    requireWholeGrid(gridMomentum, 3, grid, "velocityFromMomentum: momentum");
+    requireWholeGrid(gridMass, 1, grid, "velocityFromMomentum: mass");
+    requireWholeGrid(gridVelocity, 3, grid, "velocityFromMomentum: velocity");
+    const auto m = gridMass.view();
+    const auto mv = gridMomentum.view();
+    const auto u = gridVelocity.view();
+    parallelFor(grid.global(), [&](int i, int j, int k) {
+        const double mi = m(i, j, k);
+        for (int c = 0; c < 3; ++c) u(i, j, k, c) = mi > 0.0 ? mv(i, j, k, c) / mi : 0.0;
+    });
+}
+
+} // namespace fieldkit
