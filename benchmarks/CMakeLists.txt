@@ -10,3 +10,6 @@ endfunction()
 
 fieldkit_benchmark(bench_spectral)
 fieldkit_benchmark(bench_transfer)
+fieldkit_benchmark(bench_lbm)
+fieldkit_benchmark(bench_vortex)
+fieldkit_benchmark(bench_pic3d)

@@ -5,6 +5,8 @@
 
 namespace fieldkit {
 
-DictionarySchema pic3dDictSchema();
+DictionarySchema pic3dDictSchema();    // case/Pic3dDict.cpp
+DictionarySchema lbm3dDictSchema();    // case/Lbm3dDict.cpp
+DictionarySchema vortex3dDictSchema(); // case/Vortex3dDict.cpp
 
 } // namespace fieldkit
