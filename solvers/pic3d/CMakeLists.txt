@@ -1,2 +1,7 @@
-add_executable(pic3d main.cpp PicFiles.cpp PicSettings.cpp PicSteps.cpp)
-target_link_libraries(pic3d PRIVATE field)
+# The steps live in a library so that the unit tests drive them directly.
+add_library(pic3d_steps STATIC PicFiles.cpp PicSettings.cpp PicSteps.cpp)
+target_link_libraries(pic3d_steps PUBLIC field)
+target_include_directories(pic3d_steps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(pic3d main.cpp)
+target_link_libraries(pic3d PRIVATE pic3d_steps)
