@@ -24,27 +24,31 @@ const Grid& benchGrid() {
 }
 
 // One particle at a random point of each of the 2x2x2 sub-cells of every cell, with a random
-// velocity and affine matrix, then sorted by cell as a solver would keep them.
-const ParticleSet& benchParticles() {
-    static const ParticleSet particles = [] {
-        const Grid& g = benchGrid();
-        std::mt19937_64 rng(42);
-        std::uniform_real_distribution<double> u(0.0, 1.0), s(-1.0, 1.0);
-        ParticleSet p;
-        p.enableAffine();
-        p.reserve(std::size_t(g.cellCount()) * 8);
-        const double h = 0.5 * g.spacing(0);
-        for (int k = 0; k < 2 * cellsPerAxis; ++k)
-            for (int j = 0; j < 2 * cellsPerAxis; ++j)
-                for (int i = 0; i < 2 * cellsPerAxis; ++i) {
-                    const Vec3 x((i + u(rng)) * h, (j + u(rng)) * h, (k + u(rng)) * h);
-                    p.push_back(x, Vec3(s(rng), s(rng), s(rng)), 1.0);
+// velocity and (for APIC) affine matrix, then sorted by cell as a solver would keep them.
+ParticleSet makeParticles(bool affine) {
+    const Grid& g = benchGrid();
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> u(0.0, 1.0), s(-1.0, 1.0);
+    ParticleSet p;
+    if (affine) p.enableAffine();
+    p.reserve(std::size_t(g.cellCount()) * 8);
+    const double h = 0.5 * g.spacing(0);
+    for (int k = 0; k < 2 * cellsPerAxis; ++k)
+        for (int j = 0; j < 2 * cellsPerAxis; ++j)
+            for (int i = 0; i < 2 * cellsPerAxis; ++i) {
+                const Vec3 x((i + u(rng)) * h, (j + u(rng)) * h, (k + u(rng)) * h);
+                p.push_back(x, Vec3(s(rng), s(rng), s(rng)), 1.0);
+                if (affine)
                     for (auto& c : p.C) c.back() = s(rng);
-                }
-        sortByCell(p, g);
-        return p;
-    }();
-    return particles;
+            }
+    sortByCell(p, g);
+    return p;
+}
+
+// APIC particles carry C_p; PIC, FLIP and blend particles do not (as in pic3d).
+const ParticleSet& benchParticles(bool affine) {
+    static const ParticleSet withC = makeParticles(true), withoutC = makeParticles(false);
+    return affine ? withC : withoutC;
 }
 
 VectorField randomField(unsigned seed) {
@@ -61,7 +65,7 @@ void particleToGridThroughput(benchmark::State& state) {
     const KernelType kernel = kernelOf(state.range(0));
     const bool affine = state.range(1) != 0;
     omp_set_num_threads(int(state.range(2)));
-    const ParticleSet& p = benchParticles();
+    const ParticleSet& p = benchParticles(affine);
     ScalarField m = makeScalarField(benchGrid());
     VectorField v = makeVectorField(benchGrid());
     for (auto _ : state) {
@@ -77,7 +81,7 @@ void gridToParticleThroughput(benchmark::State& state) {
     const KernelType kernel = kernelOf(state.range(0));
     const auto scheme = static_cast<TransferScheme>(state.range(1));
     omp_set_num_threads(int(state.range(2)));
-    ParticleSet p = benchParticles();
+    ParticleSet p = benchParticles(scheme == TransferScheme::apic);
     const VectorField vNew = randomField(1), vOld = randomField(2);
     for (auto _ : state) {
         gridToParticle(p, kernel, scheme, 0.97, vNew, vOld);
@@ -86,6 +90,26 @@ void gridToParticleThroughput(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * std::int64_t(p.size()));
     state.SetLabel(std::string(toString(kernel)) + " " + std::string(toString(scheme)) + ", " +
                    std::to_string(state.range(2)) + " threads");
+}
+
+// Re-sorting after one advection step of |v| dt = 0.2 dx: most particles keep their cell.
+void sortByCellThroughput(benchmark::State& state) {
+    omp_set_num_threads(int(state.range(0)));
+    const Grid& g = benchGrid();
+    ParticleSet moved = benchParticles(true);
+    const double step = 0.2 * g.spacing(0);
+    for (std::size_t q = 0; q < moved.size(); ++q)
+        for (int c = 0; c < 3; ++c) moved.x[c][q] += step * moved.v[c][q];
+    moved.wrapPeriodic(g);
+    for (auto _ : state) {
+        state.PauseTiming();
+        ParticleSet p = moved;
+        state.ResumeTiming();
+        sortByCell(p, g);
+        benchmark::DoNotOptimize(p.x[0].data());
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(moved.size()));
+    state.SetLabel("apic particles, " + std::to_string(state.range(0)) + " threads");
 }
 
 } // namespace
@@ -98,6 +122,13 @@ BENCHMARK(particleToGridThroughput)
 BENCHMARK(gridToParticleThroughput)
     ->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3}, {1, 2}})
     ->ArgNames({"kernel", "scheme", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK(sortByCellThroughput)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

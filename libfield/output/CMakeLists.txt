@@ -1,1 +1,2 @@
-target_sources(field PRIVATE XdmfIndex.cpp)
+target_sources(field PRIVATE CsvTable.cpp Gnuplot.cpp GridDataset.cpp PvdIndex.cpp VtkFiles.cpp
+                             XdmfIndex.cpp Xml.cpp)

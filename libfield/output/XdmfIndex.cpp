@@ -5,6 +5,8 @@
 #include "io/AtomicFile.hpp"
 #include "io/FieldFile.hpp"
 #include "io/TimeDirectories.hpp"
+#include "output/GridDataset.hpp"
+#include "output/Xml.hpp"
 
 namespace fieldkit {
 
@@ -23,29 +25,45 @@ std::string numbers(double a, double b, double c) {
     return s.str();
 }
 
-// One cell-centred attribute per dataset shaped (nz, ny, nx[, n]); others (populations) skipped.
+// XDMF's AttributeType for n components per cell; nullptr when it has none.
+const char* attributeType(std::uint64_t n) {
+    switch (n) {
+    case 1: return "Scalar";
+    case 3: return "Vector";
+    case 6: return "Tensor6";
+    case 9: return "Tensor";
+    default: return nullptr;
+    }
+}
+
+// XDMF's NumberType for a stored element; nullptr for types XDMF cannot name.
+const char* numberType(const io::DatasetInfo& info) {
+    using C = io::DatasetInfo::Class;
+    if (info.typeClass == C::floating) return "Float";
+    if (info.typeClass == C::integer) return info.elementSize == 1 ? "UChar" : "Int";
+    return nullptr;
+}
+
+// One cell-centred attribute per point-major grid dataset, (nz, ny, nx[, n]) as XDMF's
+// slowest-first dimensions; component-major ones (the LBM populations) have no XDMF attribute
+// type and are left out.
 void writeAttributes(std::ostringstream& out, const io::FieldFileReader& file,
                      const std::string& relative, const Grid& grid) {
-    const auto& n = grid.cells();
     for (const auto& name : file.datasets()) {
         const auto info = file.info(name);
+        const auto shape = gridDatasetShape(info, grid);
+        if (!shape || shape->layout != DatasetLayout::pointMajor) continue;
+        const char* type = attributeType(std::uint64_t(shape->components));
+        const char* number = numberType(info);
+        if (!type || !number) continue;
         const auto& d = info.dims;
-        if (d.size() < 3 || d[0] != std::uint64_t(n[2]) || d[1] != std::uint64_t(n[1]) ||
-            d[2] != std::uint64_t(n[0]))
-            continue;
-        const std::uint64_t comps = d.size() == 4 ? d[3] : 1;
-        const char* type = comps == 1   ? "Scalar"
-                           : comps == 3 ? "Vector"
-                           : comps == 6 ? "Tensor6"
-                                        : nullptr;
-        if (!type || d.size() > 4) continue;
-        const char* number = info.typeClass == io::DatasetInfo::Class::floating ? "Float" : "UChar";
-        out << "        <Attribute Name=\"" << name << "\" AttributeType=\"" << type
+        out << "        <Attribute Name=\"" << xmlEscape(name) << "\" AttributeType=\"" << type
             << "\" Center=\"Cell\">\n"
             << "          <DataItem Dimensions=\"" << d[0] << " " << d[1] << " " << d[2];
         if (d.size() == 4) out << " " << d[3];
         out << "\" NumberType=\"" << number << "\" Precision=\"" << info.elementSize
-            << "\" Format=\"HDF\">" << relative << ":/" << name << "</DataItem>\n"
+            << "\" Format=\"HDF\">" << xmlEscape(relative) << ":/" << xmlEscape(name)
+            << "</DataItem>\n"
             << "        </Attribute>\n";
     }
 }
@@ -63,7 +81,7 @@ void writeXdmfIndex(const std::filesystem::path& caseDir, const Grid& grid) {
     std::ostringstream out;
     out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf "
            "Version=\"3.0\">\n  <Domain>\n"
-        << "    <Grid Name=\"" << caseName(caseDir)
+        << "    <Grid Name=\"" << xmlEscape(caseName(caseDir))
         << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const auto& t : io::listTimes(caseDir)) {
         const auto fields = t.path / "fields.h5";
@@ -72,18 +90,16 @@ void writeXdmfIndex(const std::filesystem::path& caseDir, const Grid& grid) {
         std::ostringstream time;
         time.precision(17);
         time << t.value;
-        out << "      <Grid Name=\"" << t.name << "\" GridType=\"Uniform\">\n"
+        out << "      <Grid Name=\"" << xmlEscape(t.name) << "\" GridType=\"Uniform\">\n"
             << "        <Time Value=\"" << time.str() << "\"/>\n"
             << "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" << n[2] + 1 << " "
             << n[1] + 1 << " " << n[0] + 1 << "\"/>\n"
             << "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
             << "          <DataItem Name=\"Origin\" Dimensions=\"3\" NumberType=\"Float\" "
-               "Precision=\"8\" "
-               "Format=\"XML\">"
+               "Precision=\"8\" Format=\"XML\">"
             << numbers(o[2], o[1], o[0]) << "</DataItem>\n"
             << "          <DataItem Name=\"Spacing\" Dimensions=\"3\" NumberType=\"Float\" "
-               "Precision=\"8\" "
-               "Format=\"XML\">"
+               "Precision=\"8\" Format=\"XML\">"
             << numbers(h[2], h[1], h[0]) << "</DataItem>\n"
             << "        </Geometry>\n";
         writeAttributes(out, file, t.name + "/fields.h5", grid);

@@ -10,10 +10,13 @@
 
 namespace fieldkit {
 
-// Σ_i w_ip n_i.
+// The results are out-parameters: returning a vector type by value changes the ABI when the
+// build does not enable AVX, and GCC warns about it.
+
+// sum = Σ_i w_ip n_i.
 template <int W, class V>
-inline V gatherSum(const V* nodes, const NodeNumbering& number, const Stencil<W>& st) {
-    V sum = {};
+inline void gatherSum(const V* nodes, const NodeNumbering& number, const Stencil<W>& st, V& sum) {
+    sum = V{};
     for (int c = 0; c < W; ++c) {
         const std::int64_t oz = st.node[2][c] * number.nxy;
         V plane = {};
@@ -25,16 +28,15 @@ inline V gatherSum(const V* nodes, const NodeNumbering& number, const Stencil<W>
         }
         sum += st.w[2][c] * plane;
     }
-    return sum;
 }
 
-// Σ_i w_ip n_i, and for each axis e the sum with that axis's weight w_e replaced by the moment
-// weight m_e: moment[e] = Σ_i m_e (Π_{d≠e} w_d) n_i. With m = w · offset this is B_p's column e,
-// Σ_i w_ip n_i (x_i - x_p)_e; with m = dw it is Σ_i n_i ∂w_ip/∂x_e.
+// sum = Σ_i w_ip n_i, and for each axis e the sum with that axis's weight w_e replaced by the
+// moment weight m_e: moment[e] = Σ_i m_e (Π_{d≠e} w_d) n_i. With m = w · offset this is B_p's
+// column e, Σ_i w_ip n_i (x_i - x_p)_e; with m = dw it is Σ_i n_i ∂w_ip/∂x_e.
 template <int W, class V>
-inline V gatherSumAndMoments(const V* nodes, const NodeNumbering& number, const Stencil<W>& st,
-                             const double (&m)[3][W], V (&moment)[3]) {
-    V sum = {};
+inline void gatherSumAndMoments(const V* nodes, const NodeNumbering& number, const Stencil<W>& st,
+                                const double (&m)[3][W], V& sum, V (&moment)[3]) {
+    sum = V{};
     for (V& v : moment) v = V{};
     for (int c = 0; c < W; ++c) {
         const std::int64_t oz = st.node[2][c] * number.nxy;
@@ -56,7 +58,6 @@ inline V gatherSumAndMoments(const V* nodes, const NodeNumbering& number, const 
         moment[1] += st.w[2][c] * planeY;
         moment[2] += m[2][c] * plane;
     }
-    return sum;
 }
 
 } // namespace fieldkit

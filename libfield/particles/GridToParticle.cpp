@@ -56,9 +56,9 @@ void gatherAll(ParticleSet& p, const StencilGrid& g, const NodeNumbering& number
             for (int d = 0; d < 3; ++d)
                 for (int a = 0; a < W; ++a)
                     m[d][a] = gradient ? st.dw[d][a] : st.w[d][a] * st.offset[d][a];
-            sum = gatherSumAndMoments(nodes, number, st, m, bc);
+            gatherSumAndMoments(nodes, number, st, m, sum, bc);
         } else {
-            sum = gatherSum(nodes, number, st);
+            gatherSum(nodes, number, st, sum);
         }
         for (int r = 0; r < 3; ++r) {
             if constexpr (S == TransferScheme::flip) {

@@ -18,7 +18,8 @@ Vec3 sampleNodes(const StencilGrid& g, const NodeNumbering& number, const Node4*
                  const double (&x)[3]) {
     Stencil<K::width> st;
     computeStencil<K>(g, x, st);
-    const Node4 sum = gatherSum(nodes, number, st);
+    Node4 sum;
+    gatherSum(nodes, number, st, sum);
     return {sum[0], sum[1], sum[2]};
 }
 

@@ -1,4 +1,6 @@
 # One GoogleTest executable per libfield module; every test carries the label `unit`.
+# `unit_tests` builds them all (the sanitizer stage of scripts/test builds only this).
+add_custom_target(unit_tests)
 function(fieldkit_unit_test name)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
     return()
@@ -6,6 +8,7 @@ function(fieldkit_unit_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE field GTest::gtest GTest::gtest_main ${ARGN})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_dependencies(unit_tests ${name})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit
                        ENVIRONMENT "OMP_NUM_THREADS=2")
 endfunction()
@@ -21,7 +24,7 @@ fieldkit_unit_test(test_diagnostics)
 fieldkit_unit_test(test_kernels)
 fieldkit_unit_test(test_transfer)
 fieldkit_unit_test(test_initial)
-fieldkit_unit_test(test_output)
+fieldkit_unit_test(test_output ${VTK_LIBRARIES})
 fieldkit_unit_test(test_timeselection)
 fieldkit_unit_test(test_lbm)
 fieldkit_unit_test(test_vortex)

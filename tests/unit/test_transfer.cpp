@@ -407,7 +407,7 @@ TEST(Advect, ForwardEulerUsesParticleVelocityAndWrapsIntoTheBox) {
     EXPECT_NEAR(p.x[2][0], 0.92, 1e-15);
 }
 
-TEST(SortByCell, IsAPermutationKeepingEachParticlesDataTogether) {
+TEST(SortByCell, IsAStablePermutationKeepingEachParticlesDataTogether) {
     const Grid g({6, 5, 4}, Vec3::Zero(), Vec3(3.0, 2.5, 2.0));
     ParticleSet p = randomParticles(g, 3000, 13);
     p.enableCirculation();
@@ -423,6 +423,7 @@ TEST(SortByCell, IsAPermutationKeepingEachParticlesDataTogether) {
     sortByCell(p, g);
     std::vector<int> seen(p.size(), 0);
     long previousCell = -1;
+    std::size_t previousId = 0;
     for (std::size_t q = 0; q < p.size(); ++q) {
         const std::size_t id = std::size_t(p.mass[q]);
         ASSERT_LT(id, p.size());
@@ -437,7 +438,11 @@ TEST(SortByCell, IsAPermutationKeepingEachParticlesDataTogether) {
         for (int a = 2; a >= 0; --a)
             cell = cell * g.cells(a) + long(std::floor(p.x[a][q] / g.spacing(a)));
         EXPECT_GE(cell, previousCell);
+        if (cell == previousCell) {
+            EXPECT_GT(id, previousId); // stable: the stored order is kept within a cell
+        }
         previousCell = cell;
+        previousId = id;
     }
     for (int s : seen) EXPECT_EQ(s, 1);
 }

@@ -1,0 +1,107 @@
+// vortex3d's step cost against its FFT lower bound: the transforms a step takes (counted from
+// VortexSpectral's per-call counts) times one transform's time, measured in the same process
+// with Spectral::roundTripUnnormalised (3 forward + 3 inverse). Counters: transformsPerStep,
+// fftLowerBound (s per step), ratio = step time / lower bound (target <= 1.5).
+//   bench_vortex --benchmark_counters_tabular=true   (OMP_NUM_THREADS sets the threads)
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "core/Loop.hpp"
+#include "spectral/Spectral.hpp"
+#include "vortex/CovectorStep.hpp"
+#include "vortex/VicStep.hpp"
+
+using namespace fieldkit;
+using namespace fieldkit::vortex;
+
+namespace {
+
+Grid box(int n) {
+    const double L = 2 * std::numbers::pi;
+    return Grid({n, n, n}, Vec3::Zero(), Vec3(L, L, L));
+}
+
+void taylorGreen(const Grid& g, VectorField& u) {
+    loopSerial(g.global(), [&](int i, int j, int k) {
+        const Vec3 x = g.cellCentre(i, j, k);
+        u(i, j, k, 0) = std::sin(x[0]) * std::cos(x[1]) * std::cos(x[2]);
+        u(i, j, k, 1) = -std::cos(x[0]) * std::sin(x[1]) * std::cos(x[2]);
+        u(i, j, k, 2) = 0;
+    });
+}
+
+// Seconds per single transform (forward or inverse) of one component.
+double transformSeconds(const Grid& g) {
+    Spectral sp(g, FftPlanner::measure);
+    VectorField in(g, 3), out(g, 3);
+    taylorGreen(g, in);
+    sp.roundTripUnnormalised(in, out);
+    const int repeats = 10;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int r = 0; r < repeats; ++r) sp.roundTripUnnormalised(in, out);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s / (6.0 * repeats);
+}
+
+void report(benchmark::State& state, double transforms, double perTransform) {
+    state.counters["transformsPerStep"] = transforms;
+    state.counters["fftLowerBound"] = transforms * perTransform;
+    // time / (iterations × bound): kIsRate divides by the time, kInvert turns it over
+    state.counters["ratio"] =
+        benchmark::Counter(double(state.iterations()) * transforms * perTransform,
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_VicStep(benchmark::State& state) {
+    const Grid g = box(int(state.range(0)));
+    Settings settings;
+    settings.timeScheme = TimeScheme(state.range(1));
+    VortexSpectral sp(g, FftPlanner::measure, {});
+    VectorField u(g, 3), omega(g, 3);
+    GradientField grad = makeGradientField(g);
+    taylorGreen(g, u);
+    sp.gradient(u, grad);
+    vorticityFromGradient(grad, omega);
+    VicState s(g);
+    particlesFromVorticity(s, sp, settings, omega, 1.0, 0.0, 0.0);
+    const double perTransform = transformSeconds(g);
+    for (auto _ : state) vicStep(s, sp, settings, 1e-3, 1.0, 0.02, true);
+    // stages after the first: one solve each; the remesh: a projection and a solve
+    const int stages = butcherTableau(settings.timeScheme).stages;
+    report(state,
+           (stages - 1) * VortexSpectral::transformsVelocityFromVorticity +
+               VortexSpectral::transformsProject + VortexSpectral::transformsVelocityFromVorticity,
+           perTransform);
+}
+
+void BM_CovectorStep(benchmark::State& state) {
+    const Grid g = box(int(state.range(0)));
+    Settings settings;
+    settings.method = Method::covector;
+    settings.timeScheme = TimeScheme(state.range(1));
+    settings.interpolation = InterpolationKernel(state.range(2));
+    VortexSpectral sp(g, FftPlanner::measure, {});
+    CovectorState s(g);
+    taylorGreen(g, s.U);
+    covectorDerived(s, sp);
+    const double perTransform = transformSeconds(g);
+    for (auto _ : state) covectorStep(s, sp, settings, 1e-3, 0.02);
+    report(state, VortexSpectral::transformsProject + VortexSpectral::transformsGradient,
+           perTransform);
+}
+
+} // namespace
+
+// Args: cells per axis, time scheme (0 rk2, 1 rk3, 2 rk4)[, kernel (0 m4prime, 1 lagrange4,
+// 2 lagrange6)].
+BENCHMARK(BM_VicStep)->Args({32, 1})->Args({64, 1})->Args({64, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CovectorStep)
+    ->Args({32, 1, 2})
+    ->Args({64, 1, 2})
+    ->Args({64, 1, 1})
+    ->Args({64, 0, 0})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

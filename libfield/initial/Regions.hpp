@@ -1,0 +1,44 @@
+#pragma once
+// The [region.NAME] sections of setFieldsDict: a box, sphere or cylinder that sets, inside it,
+// the velocity, the lbm3d solid mask and whether pic3d seeds particles there. Regions apply in
+// file order (a later one wins where they overlap); a cell is inside when its centre is, a
+// particle when its cell is. Shapes are not wrapped across periodic faces.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Field.hpp"
+#include "core/Vec3.hpp"
+
+namespace fieldkit {
+
+enum class RegionShape { box, sphere, cylinder };
+
+struct Region {
+    std::string name;
+    RegionShape shape = RegionShape::box;
+    Vec3 min = Vec3::Zero(), max = Vec3::Zero(); // box (closed: min <= x <= max)
+    Vec3 centre = Vec3::Zero();                  // sphere, cylinder (its mid-point)
+    double radius = 0;                           // sphere, cylinder
+    Vec3 axis = Vec3::UnitZ();                   // cylinder, unit length
+    std::optional<double> length;                // cylinder; infinite along its axis without
+    std::optional<Vec3> U;
+    std::optional<bool> solid;
+    std::optional<bool> seedParticles;
+
+    bool contains(const Vec3& x) const;
+};
+
+// U = region U in the cells inside each region that sets one.
+void applyRegionVelocity(const std::vector<Region>& regions, VectorField& U);
+
+// 1 in the cells the last region containing them marks solid, 0 elsewhere.
+Field<std::uint8_t> solidMask(const std::vector<Region>& regions, const Grid& grid);
+
+// Whether a point (a cell centre) is seeded: `everywhere` ([initial] seedParticles) unless the
+// last region containing it that says otherwise.
+bool seededAt(const Vec3& x, bool everywhere, const std::vector<Region>& regions);
+
+} // namespace fieldkit

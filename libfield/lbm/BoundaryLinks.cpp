@@ -1,0 +1,91 @@
+#include "lbm/BoundaryLinks.hpp"
+
+namespace fieldkit::lbm {
+
+namespace {
+
+bool isSolid(const Field<std::uint8_t>* solid, int i, int j, int k) {
+    return solid && (*solid)(i, j, k) != 0;
+}
+
+// The face a coordinate leaves through along an axis (-1: inside).
+int faceCrossed(int axis, int x, int n) { return x < 0 ? 2 * axis : x >= n ? 2 * axis + 1 : -1; }
+
+bool moving(BoundaryKind k) { return k == BoundaryKind::movingWall || k == BoundaryKind::inlet; }
+
+} // namespace
+
+BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
+                                 const LatticeFaces& faces, const Field<std::uint8_t>* solid) {
+    BoundaryLinks links;
+    const Index3 n = layout.cells;
+    for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j) {
+            int i = 0;
+            while (i < n[0]) {
+                while (i < n[0] && isSolid(solid, i, j, k)) ++i;
+                const int first = i;
+                while (i < n[0] && !isSolid(solid, i, j, k)) ++i;
+                if (i > first) links.spans.push_back({layout.node(first, j, k), i - first});
+            }
+        }
+
+    for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i) {
+                if (isSolid(solid, i, j, k)) continue;
+                const std::int64_t node = layout.node(i, j, k);
+                for (int q = 1; q < lattice.Q; ++q) {
+                    const auto& c = lattice.c[q];
+                    const Index3 t{i + c[0], j + c[1], k + c[2]};
+                    const std::int64_t from = q * layout.stride + node + layout.shift(c);
+                    const std::int64_t to = opposite(q) * layout.stride + node;
+                    // The faces this link leaves through, and what they make of it.
+                    bool wall = false, outlet = true, periodicOnly = false;
+                    const LatticeFace* mover = nullptr;
+                    Index3 image = t;
+                    for (int a = 0; a < 3; ++a) {
+                        const int f = faceCrossed(a, t[a], n[a]);
+                        if (f < 0) continue;
+                        const LatticeFace& face = faces[std::size_t(f)];
+                        if (face.kind == BoundaryKind::periodic) {
+                            image[a] = (t[a] + n[a]) % n[a];
+                            periodicOnly = true;
+                            continue;
+                        }
+                        wall = true;
+                        if (face.kind != BoundaryKind::outlet) outlet = false;
+                        if (!mover && moving(face.kind)) mover = &face;
+                    }
+                    if (wall && outlet) {
+                        double density = 0;
+                        int count = 0;
+                        for (int a = 0; a < 3; ++a) {
+                            const int f = faceCrossed(a, t[a], n[a]);
+                            if (f >= 0 && faces[std::size_t(f)].kind == BoundaryKind::outlet) {
+                                density += faces[std::size_t(f)].density;
+                                ++count;
+                            }
+                        }
+                        links.outlets.push_back({from, to, node, q, density / count});
+                    } else if (wall) {
+                        double add = 0;
+                        if (mover) {
+                            const double cu = c[0] * mover->velocity[0] +
+                                              c[1] * mover->velocity[1] + c[2] * mover->velocity[2];
+                            add = -2.0 * lattice.w[q] * cu / cs2;
+                        }
+                        links.copies.push_back({from, to, add});
+                    } else if (isSolid(solid, image[0], image[1], image[2])) {
+                        links.solids.push_back({from, to, q});
+                    } else if (periodicOnly) {
+                        const std::int64_t wrapped =
+                            q * layout.stride + layout.node(image[0], image[1], image[2]);
+                        links.copies.push_back({from, wrapped, 0.0});
+                    }
+                }
+            }
+    return links;
+}
+
+} // namespace fieldkit::lbm

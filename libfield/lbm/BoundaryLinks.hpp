@@ -1,0 +1,66 @@
+#pragma once
+// Boundaries as lists of links fixed up after the fused stream-collide, so that the bulk loop
+// has no branches. The kernel pushes f_q*(x_b) to x_b + c_q for every fluid node x_b; when
+// x_b + c_q is not a fluid node the value lands in a ghost or solid slot, and one pass over the
+// links puts it where it belongs:
+//  - periodic: the ghost slot is copied to the node's periodic image;
+//  - wall, movingWall, inlet (velocity bounce-back), solid: half-way bounce-back
+//    f_q̄(x_b, t+1) = f_q*(x_b, t) − 2 w_q ρ_w (c_q·u_w)/c_s², ρ_w = 1 (the lattice reference);
+//  - outlet (pressure anti-bounce-back): f_q̄(x_b, t+1) = −f_q*(x_b, t)
+//    + 2 w_q ρ_w [1 + (c_q·u)²/(2c_s⁴) − u·u/(2c_s²)], ρ_w the outlet density and u the
+//    velocity of x_b before the collision.
+// Edge and corner links: a link that leaves the box through several faces is a wall link if any
+// of them is non-periodic; it takes the velocity of the first moving face (movingWall or inlet,
+// in face order xmin..zmax) among them, an outlet only if all the non-periodic faces it crosses
+// are outlets. So every link through a moving lid carries the lid's velocity and the tangential
+// lid keeps the mass to round-off. A link that crosses only periodic faces and ends on a solid
+// node is a solid link. Every fixup reads a slot the kernel wrote and writes one it did not, so
+// the passes are order-independent.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/Field.hpp"
+#include "core/Grid.hpp"
+#include "lbm/Lattice.hpp"
+#include "lbm/Layout.hpp"
+
+namespace fieldkit::lbm {
+
+// A face's condition in lattice units: velocity u_w, and for an outlet its density ρ_w.
+struct LatticeFace {
+    BoundaryKind kind = BoundaryKind::periodic;
+    std::array<double, 3> velocity{0, 0, 0};
+    double density = 1;
+};
+using LatticeFaces = std::array<LatticeFace, 6>;
+
+// dst[to] = dst[from] + add, indices into the whole population buffer (q * stride + node).
+struct CopyLink {
+    std::int64_t from, to;
+    double add;
+};
+// A bounce-back link on an obstacle: its momentum exchange is c_q (dst[from] + dst[to]).
+struct SolidLink {
+    std::int64_t from, to;
+    int q;
+};
+// Anti-bounce-back: dst[to] = −dst[from] + 2 w_q ρ_w (1 + 4.5 (c_q·u)² − 1.5 u·u).
+struct PressureLink {
+    std::int64_t from, to, node;
+    int q;
+    double density;
+};
+
+struct BoundaryLinks {
+    std::vector<CopyLink> copies; // periodic images and box walls
+    std::vector<SolidLink> solids;
+    std::vector<PressureLink> outlets;
+    std::vector<RowSpan> spans; // the fluid nodes, row by row
+};
+
+// solid: 1 where a node is an obstacle (nullptr: none).
+BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
+                                 const LatticeFaces& faces, const Field<std::uint8_t>* solid);
+
+} // namespace fieldkit::lbm

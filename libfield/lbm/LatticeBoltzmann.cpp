@@ -1,0 +1,255 @@
+#include "lbm/LatticeBoltzmann.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <utility>
+
+#include "core/Loop.hpp"
+#include "io/FieldFile.hpp"
+#include "lbm/StreamCollide.hpp"
+
+namespace fieldkit::lbm {
+
+std::string_view toString(CollisionModel m) {
+    switch (m) {
+    case CollisionModel::bgk: return "bgk";
+    case CollisionModel::trt: return "trt";
+    case CollisionModel::regularized: return "regularized";
+    case CollisionModel::none: return "none";
+    }
+    return "?";
+}
+
+namespace {
+
+// Node loops over small grids run on one thread (see parallelThreshold).
+template <class F>
+void forEachNode(const Box& b, F&& f) {
+    if (b.count() > parallelThreshold)
+        parallelFor(b, f);
+    else
+        loopSerial(b, f);
+}
+
+template <class T>
+struct AlignedBuffer {
+    struct Free {
+        void operator()(T* p) const { std::free(p); }
+    };
+    std::unique_ptr<T[], Free> data;
+    explicit AlignedBuffer(std::int64_t n) {
+        const std::size_t bytes = (sizeof(T) * std::size_t(n) + 63) / 64 * 64;
+        data.reset(static_cast<T*>(std::aligned_alloc(64, bytes)));
+        if (!data) throw std::bad_alloc();
+        std::fill(data.get(), data.get() + n, T(0));
+    }
+};
+
+template <class L, class T>
+class LatticeBoltzmannOf final : public LatticeBoltzmann {
+public:
+    LatticeBoltzmannOf(const Grid& grid, const LatticeFaces& faces,
+                       const Field<std::uint8_t>* solid, const LbmSettings& settings)
+        : grid_(grid), settings_(settings), layout_(grid.cells(), sizeof(T)),
+          links_(buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid)),
+          a_(layout_.size(L::Q)), b_(layout_.size(L::Q)), solid_(grid, 1) {
+        if (solid) std::copy(solid->data(), solid->data() + solid->size(), solid_.data());
+        forced_ = settings.g[0] != 0 || settings.g[1] != 0 || settings.g[2] != 0;
+        if (settings.collision == CollisionModel::none) forced_ = false;
+    }
+
+    LatticeInfo lattice() const override { return latticeInfo<L>(); }
+    const LbmSettings& settings() const override { return settings_; }
+    const BoundaryLinks& links() const override { return links_; }
+    bool isFluid(int i, int j, int k) const override { return solid_(i, j, k) == 0; }
+
+    void initialiseEquilibrium(const ScalarField* rho, const VectorField& u) override {
+        T* f = current();
+        forEachNode(grid_.global(), [&](int i, int j, int k) {
+            const bool fluid = isFluid(i, j, k);
+            const double r = fluid && rho ? (*rho)(i, j, k) : 1.0;
+            const double v[3] = {fluid ? u(i, j, k, 0) : 0.0, fluid ? u(i, j, k, 1) : 0.0,
+                                 fluid ? u(i, j, k, 2) : 0.0};
+            const double usq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+            const std::int64_t n = layout_.node(i, j, k);
+            for (int q = 0; q < L::Q; ++q)
+                f[q * layout_.stride + n] = T(equilibrium<L>(q, r, v, usq));
+        });
+    }
+
+    void step() override {
+        T* src = current();
+        T* dst = other();
+        switch (settings_.collision) {
+        case CollisionModel::bgk: sweep<CollisionModel::bgk>(src, dst); break;
+        case CollisionModel::trt: sweep<CollisionModel::trt>(src, dst); break;
+        case CollisionModel::regularized: sweep<CollisionModel::regularized>(src, dst); break;
+        case CollisionModel::none: sweep<CollisionModel::none>(src, dst); break;
+        }
+        applyCopyLinks(dst, links_.copies);
+        force_ = applySolidLinks<L>(dst, links_.solids);
+        applyOutletLinks<L>(src, dst, layout_, links_.outlets, gUsed());
+        currentIsA_ = !currentIsA_;
+    }
+
+    Vec3 obstacleForce() const override { return force_; }
+
+    void moments(ScalarField& rho, VectorField& u, Field<double>* stress) const override {
+        const T* f = current();
+        const double* g = gUsed();
+        const double stressFactor = -(1.0 - 0.5 / settings_.relaxation.tau);
+        forEachNode(grid_.global(), [&](int i, int j, int k) {
+            if (!isFluid(i, j, k)) {
+                rho(i, j, k) = 0;
+                for (int a = 0; a < 3; ++a) u(i, j, k, a) = 0;
+                if (stress)
+                    for (int c = 0; c < 6; ++c) (*stress)(i, j, k, c) = 0;
+                return;
+            }
+            double fl[L::Q];
+            const std::int64_t n = layout_.node(i, j, k);
+            for (int q = 0; q < L::Q; ++q) fl[q] = double(f[q * layout_.stride + n]);
+            const NodeMoments m = nodeMoments<L>(fl, g);
+            rho(i, j, k) = m.rho;
+            for (int a = 0; a < 3; ++a) u(i, j, k, a) = m.u[a];
+            if (!stress) return;
+            const double usq = m.u[0] * m.u[0] + m.u[1] * m.u[1] + m.u[2] * m.u[2];
+            double p[6] = {0, 0, 0, 0, 0, 0};
+            for (int q = 0; q < L::Q; ++q) {
+                const double d = fl[q] - equilibrium<L>(q, m.rho, m.u, usq);
+                const auto& c = L::c[std::size_t(q)];
+                p[0] += c[0] * c[0] * d, p[1] += c[1] * c[1] * d, p[2] += c[2] * c[2] * d;
+                p[3] += c[0] * c[1] * d, p[4] += c[1] * c[2] * d, p[5] += c[2] * c[0] * d;
+            }
+            const double F[3] = {m.rho * g[0], m.rho * g[1], m.rho * g[2]};
+            const int ab[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {2, 0}};
+            for (int c = 0; c < 6; ++c) {
+                const int a = ab[c][0], b = ab[c][1];
+                const double forcing = 0.5 * (F[a] * m.u[b] + m.u[a] * F[b]);
+                (*stress)(i, j, k, c) = stressFactor * (p[c] + forcing);
+            }
+        });
+    }
+
+    double totalMass() const override {
+        const T* f = current();
+        return parallelSum(grid_.global(), [&](int i, int j, int k) {
+            if (!isFluid(i, j, k)) return 0.0;
+            const std::int64_t n = layout_.node(i, j, k);
+            double s = 0;
+            for (int q = 0; q < L::Q; ++q) s += double(f[q * layout_.stride + n]);
+            return s;
+        });
+    }
+
+    Vec3 totalMomentum() const override {
+        const T* f = current();
+        const double* g = gUsed();
+        return parallelSum(grid_.global(), [&](int i, int j, int k) -> Vec3 {
+            if (!isFluid(i, j, k)) return Vec3::Zero();
+            const std::int64_t n = layout_.node(i, j, k);
+            Vec3 s = Vec3::Zero();
+            double r = 0;
+            for (int q = 0; q < L::Q; ++q) {
+                const double v = double(f[q * layout_.stride + n]);
+                r += v;
+                for (int a = 0; a < 3; ++a) s[a] += L::c[std::size_t(q)][a] * v;
+            }
+            return s + 0.5 * r * Vec3(g[0], g[1], g[2]);
+        });
+    }
+
+    bool allFinite() const override {
+        const T* f = current();
+        const double bad = parallelMax(grid_.global(), [&](int i, int j, int k) {
+            if (!isFluid(i, j, k)) return 0.0;
+            const std::int64_t n = layout_.node(i, j, k);
+            for (int q = 0; q < L::Q; ++q)
+                if (!std::isfinite(double(f[q * layout_.stride + n]))) return 1.0;
+            return 0.0;
+        });
+        return bad == 0.0;
+    }
+
+    double population(int q, int i, int j, int k) const override {
+        return double(current()[q * layout_.stride + layout_.node(i, j, k)]);
+    }
+    void setPopulation(int q, int i, int j, int k, double value) override {
+        current()[q * layout_.stride + layout_.node(i, j, k)] = T(value);
+    }
+
+    void writePopulations(io::FieldFileWriter& file, const std::string& name) const override {
+        Field<T> out(grid_, L::Q);
+        const T* f = current();
+        auto v = out.view();
+        forEachNode(grid_.global(), [&](int i, int j, int k) {
+            const std::int64_t n = layout_.node(i, j, k);
+            for (int q = 0; q < L::Q; ++q) v(i, j, k, q) = f[q * layout_.stride + n];
+        });
+        file.writeComponentMajor(name, out);
+    }
+
+    void readPopulations(const io::FieldFileReader& file, const std::string& name) override {
+        Field<T> in(grid_, L::Q);
+        file.readComponentMajor(name, in);
+        T* f = current();
+        const auto v = std::as_const(in).view();
+        forEachNode(grid_.global(), [&](int i, int j, int k) {
+            const std::int64_t n = layout_.node(i, j, k);
+            for (int q = 0; q < L::Q; ++q) f[q * layout_.stride + n] = v(i, j, k, q);
+        });
+    }
+
+private:
+    T* current() { return currentIsA_ ? a_.data.get() : b_.data.get(); }
+    const T* current() const { return currentIsA_ ? a_.data.get() : b_.data.get(); }
+    T* other() { return currentIsA_ ? b_.data.get() : a_.data.get(); }
+    const double* gUsed() const { return forced_ ? settings_.g.data() : zero_; }
+
+    template <CollisionModel M>
+    void sweep(const T* src, T* dst) {
+        if constexpr (M == CollisionModel::none)
+            streamCollide<L, T, M, false>(src, dst, layout_, links_.spans, settings_.relaxation,
+                                          zero_);
+        else if (forced_)
+            streamCollide<L, T, M, true>(src, dst, layout_, links_.spans, settings_.relaxation,
+                                         settings_.g.data());
+        else
+            streamCollide<L, T, M, false>(src, dst, layout_, links_.spans, settings_.relaxation,
+                                          zero_);
+    }
+
+    Grid grid_;
+    LbmSettings settings_;
+    Layout layout_;
+    BoundaryLinks links_;
+    AlignedBuffer<T> a_, b_;
+    Field<std::uint8_t> solid_;
+    bool currentIsA_ = true;
+    bool forced_ = false;
+    Vec3 force_ = Vec3::Zero();
+    static constexpr double zero_[3] = {0, 0, 0};
+};
+
+template <class L>
+std::unique_ptr<LatticeBoltzmann> createFor(const Grid& grid, const LatticeFaces& faces,
+                                            const Field<std::uint8_t>* solid,
+                                            const LbmSettings& s) {
+    if (s.precision == Precision::float32)
+        return std::make_unique<LatticeBoltzmannOf<L, float>>(grid, faces, solid, s);
+    return std::make_unique<LatticeBoltzmannOf<L, double>>(grid, faces, solid, s);
+}
+
+} // namespace
+
+std::unique_ptr<LatticeBoltzmann> LatticeBoltzmann::create(const Grid& grid,
+                                                           const LatticeFaces& faces,
+                                                           const Field<std::uint8_t>* solid,
+                                                           const LbmSettings& settings) {
+    if (settings.lattice == LatticeType::D3Q27)
+        return createFor<D3Q27>(grid, faces, solid, settings);
+    return createFor<D3Q19>(grid, faces, solid, settings);
+}
+
+} // namespace fieldkit::lbm

@@ -1,0 +1,73 @@
+#pragma once
+// The lattice Boltzmann state of METHODS §4 and its step, in lattice units: populations stored
+// structure-of-arrays in double or float, two buffers (the fused kernel reads one and writes
+// the other), boundaries as link passes. The lattice, collision model and precision are chosen
+// at run time; each combination is a compiled kernel.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "core/Field.hpp"
+#include "core/Grid.hpp"
+#include "core/Vec3.hpp"
+#include "lbm/BoundaryLinks.hpp"
+#include "lbm/Collision.hpp"
+#include "lbm/Lattice.hpp"
+
+namespace fieldkit::io {
+class FieldFileWriter;
+class FieldFileReader;
+} // namespace fieldkit::io
+
+namespace fieldkit::lbm {
+
+enum class Precision { float64, float32 };
+
+struct LbmSettings {
+    LatticeType lattice = LatticeType::D3Q19;
+    CollisionModel collision = CollisionModel::bgk;
+    Relaxation relaxation;
+    std::array<double, 3> g{0, 0, 0}; // body acceleration, lattice units (F = ρ g)
+    Precision precision = Precision::float64;
+};
+
+class LatticeBoltzmann {
+public:
+    virtual ~LatticeBoltzmann() = default;
+
+    // grid: cell counts (and the file grid of the populations); faces in lattice units;
+    // solid: 1 on obstacle nodes (nullptr: none).
+    static std::unique_ptr<LatticeBoltzmann> create(const Grid& grid, const LatticeFaces& faces,
+                                                    const Field<std::uint8_t>* solid,
+                                                    const LbmSettings& settings);
+
+    virtual LatticeInfo lattice() const = 0;
+    virtual const LbmSettings& settings() const = 0;
+    virtual const BoundaryLinks& links() const = 0;
+    virtual bool isFluid(int i, int j, int k) const = 0;
+
+    // Populations at equilibrium with ρ (nullptr: 1) and u, lattice units.
+    virtual void initialiseEquilibrium(const ScalarField* rho, const VectorField& u) = 0;
+    // One fused stream-collide and its boundary passes.
+    virtual void step() = 0;
+    // The force on the obstacles by momentum exchange during the last step (lattice units).
+    virtual Vec3 obstacleForce() const = 0;
+
+    // ρ, u with ρu = Σ c f + F/2, and (when stress is given, 6 components xx yy zz xy yz zx)
+    // σ = −(1 − 1/(2τ)) [Σ c cᵀ (f − f^eq) + ½(F uᵀ + u Fᵀ)]; 0 on solid nodes.
+    virtual void moments(ScalarField& rho, VectorField& u, Field<double>* stress) const = 0;
+    virtual double totalMass() const = 0;   // Σ_x Σ_q f over fluid nodes
+    virtual Vec3 totalMomentum() const = 0; // Σ_x (Σ_q c f + F/2) over fluid nodes
+    virtual bool allFinite() const = 0;     // every fluid population finite
+
+    // The populations f_q(i, j, k) before the next collision (the layout-aware accessor).
+    virtual double population(int q, int i, int j, int k) const = 0;
+    virtual void setPopulation(int q, int i, int j, int k, double value) = 0;
+
+    // The populations as a (Q, nz, ny, nx) dataset in storage precision, and back (bit-exact).
+    virtual void writePopulations(io::FieldFileWriter& file, const std::string& name) const = 0;
+    virtual void readPopulations(const io::FieldFileReader& file, const std::string& name) = 0;
+};
+
+} // namespace fieldkit::lbm

@@ -1,0 +1,46 @@
+#pragma once
+#include "core/Loop.hpp"
+
+namespace fieldkit::lbm {
+
+template <class L, class T>
+Vec3 applySolidLinks(T* dst, const std::vector<SolidLink>& links) {
+    auto exchange = [&](std::size_t n) -> Vec3 {
+        const SolidLink& l = links[n];
+        dst[l.to] = dst[l.from];
+        const double exchanged = double(dst[l.from]) + double(dst[l.to]);
+        const auto& c = L::c[std::size_t(l.q)];
+        return Vec3(c[0] * exchanged, c[1] * exchanged, c[2] * exchanged);
+    };
+    if (std::int64_t(links.size()) > parallelLinkThreshold)
+        return parallelSumN(links.size(), exchange);
+    // One thread, summed in the same order as parallelSumN's fixed blocks.
+    Vec3 total = Vec3::Zero();
+    constexpr std::size_t block = 4096;
+    for (std::size_t b = 0; b < links.size(); b += block) {
+        Vec3 s = Vec3::Zero();
+        for (std::size_t n = b; n < std::min(links.size(), b + block); ++n) s += exchange(n);
+        total += s;
+    }
+    return total;
+}
+
+template <class L, class T>
+void applyOutletLinks(const T* src, T* dst, const Layout& layout,
+                      const std::vector<PressureLink>& links, const double* g) {
+    const std::int64_t count = std::int64_t(links.size());
+#pragma omp parallel for schedule(static) if (count > parallelLinkThreshold)
+    for (std::int64_t n = 0; n < count; ++n) {
+        const PressureLink& l = links[std::size_t(n)];
+        double f[L::Q];
+        for (int q = 0; q < L::Q; ++q) f[q] = double(src[q * layout.stride + l.node]);
+        const NodeMoments m = nodeMoments<L>(f, g);
+        const auto& c = L::c[std::size_t(l.q)];
+        const double cu = c[0] * m.u[0] + c[1] * m.u[1] + c[2] * m.u[2];
+        const double usq = m.u[0] * m.u[0] + m.u[1] * m.u[1] + m.u[2] * m.u[2];
+        dst[l.to] = T(-double(dst[l.from]) +
+                      2.0 * L::w[std::size_t(l.q)] * l.density * (1.0 + 4.5 * cu * cu - 1.5 * usq));
+    }
+}
+
+} // namespace fieldkit::lbm

@@ -1,0 +1,19 @@
+#pragma once
+// Viscous diffusion of vortex particles by particle strength exchange (Degond & Mas-Gallic):
+//   dα_p/dt += ν/ε² Σ_q V (α_q − α_p) η_ε(x_q − x_p),
+//   η_ε(x) = ε^−D (4/π^(D/2)) exp(−|x|²/ε²)   (∫ x_a x_b η = 2 δ_ab: second order in ε),
+// over the D axes with more than one cell (a 2D case, cells N N 1, uses the 2D kernel), with
+// ε = dx (the smallest spacing of those axes), V the cell volume (area in 2D), a cut-off at
+// |x| < 4ε (η there is e^−16 of its peak) and every periodic image inside it. The exchange is
+// antisymmetric, so Σ α_p is conserved to round-off. For particles on the lattice (remeshing
+// every step) the quadrature error of the kernel's moments is about e^(−π² ε²/dx²) ≈ 5e-5.
+#include "core/Grid.hpp"
+#include "vortex/VortexTransfer.hpp"
+
+namespace fieldkit::vortex {
+
+// rate[c][p] += the PSE term of particle p.
+void addPseRate(const PointArrays& x, const PointArrays& alpha, const Grid& grid, double nu,
+                PointArrays& rate);
+
+} // namespace fieldkit::vortex

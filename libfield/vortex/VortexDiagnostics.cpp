@@ -1,0 +1,114 @@
+#include "vortex/VortexDiagnostics.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/Loop.hpp"
+
+namespace fieldkit::vortex {
+
+double EnergyRate::add(double t, double E) {
+    double rate = std::numeric_limits<double>::quiet_NaN();
+    if (t_.size() == 2) {
+        const double h1 = t - t_[1], h2 = t_[1] - t_[0];
+        rate = -(E * (2 * h1 + h2) / (h1 * (h1 + h2)) - e_[1] * (h1 + h2) / (h1 * h2) +
+                 e_[0] * h1 / (h2 * (h1 + h2)));
+    } else if (t_.size() == 1) {
+        rate = -(E - e_[0]) / (t - t_[0]);
+    }
+    t_.push_back(t);
+    e_.push_back(E);
+    if (t_.size() > 2) {
+        t_.erase(t_.begin());
+        e_.erase(e_.begin());
+    }
+    return rate;
+}
+
+std::vector<double> EnergyRate::history() const {
+    std::vector<double> h;
+    for (std::size_t n = 0; n < t_.size(); ++n) {
+        h.push_back(t_[n]);
+        h.push_back(e_[n]);
+    }
+    return h;
+}
+
+void EnergyRate::restore(const std::vector<double>& history) {
+    t_.clear();
+    e_.clear();
+    for (std::size_t n = 0; n + 1 < history.size(); n += 2) {
+        t_.push_back(history[n]);
+        e_.push_back(history[n + 1]);
+    }
+}
+
+Vec3 CentroidTracker::update(const VectorField& omega) {
+    const Grid& g = omega.grid();
+    const auto w = omega.view();
+    auto magnitude = [&](int i, int j, int k) {
+        return std::sqrt(w(i, j, k, 0) * w(i, j, k, 0) + w(i, j, k, 1) * w(i, j, k, 1) +
+                         w(i, j, k, 2) * w(i, j, k, 2));
+    };
+    const double total = parallelSum(g.global(), magnitude);
+    if (!(total > 0)) {
+        last_ = last_ ? *last_ : g.centre();
+        return *last_;
+    }
+    Vec3 c;
+    if (last_) {
+        c = *last_;
+    } else { // circular mean: the angle of Σ|ω| e^{2πi (x − origin)/L} per axis
+        const Vec3 cs = parallelSum(g.global(), [&](int i, int j, int k) -> Vec3 {
+            const Vec3 x = g.cellCentre(i, j, k) - g.origin();
+            Vec3 r;
+            for (int a = 0; a < 3; ++a)
+                r[a] = std::cos(2 * std::numbers::pi * x[a] / g.length()[a]);
+            return magnitude(i, j, k) * r;
+        });
+        const Vec3 sn = parallelSum(g.global(), [&](int i, int j, int k) -> Vec3 {
+            const Vec3 x = g.cellCentre(i, j, k) - g.origin();
+            Vec3 r;
+            for (int a = 0; a < 3; ++a)
+                r[a] = std::sin(2 * std::numbers::pi * x[a] / g.length()[a]);
+            return magnitude(i, j, k) * r;
+        });
+        for (int a = 0; a < 3; ++a) {
+            double angle = std::atan2(sn[a], cs[a]);
+            if (angle < 0) angle += 2 * std::numbers::pi;
+            c[a] = g.origin()[a] + g.length()[a] * angle / (2 * std::numbers::pi);
+        }
+    }
+    for (int iteration = 0; iteration < 4; ++iteration) {
+        const Vec3 shift = parallelSum(g.global(), [&](int i, int j, int k) -> Vec3 {
+            return magnitude(i, j, k) * g.minimumImage(g.cellCentre(i, j, k), c);
+        });
+        c += shift / total;
+    }
+    last_ = c;
+    return c;
+}
+
+StepLimits stepLimits(const VectorField& U, const GradientField& gradU) {
+    const Grid& g = U.grid();
+    const auto u = U.view();
+    const auto d = gradU.view();
+    StepLimits s;
+    const Vec3 inv = g.spacing().cwiseInverse();
+    s.maxSpeedOverDx = parallelMax(g.global(), [&](int i, int j, int k) {
+        double m = 0;
+        for (int a = 0; a < 3; ++a) m = std::max(m, std::abs(u(i, j, k, a)) * inv[a]);
+        return m;
+    });
+    s.maxGradient = parallelMax(g.global(), [&](int i, int j, int k) {
+        double m = 0;
+        for (int r = 0; r < 3; ++r)
+            m = std::max(m, std::abs(d(i, j, k, 3 * r)) + std::abs(d(i, j, k, 3 * r + 1)) +
+                                std::abs(d(i, j, k, 3 * r + 2)));
+        return m;
+    });
+    return s;
+}
+
+} // namespace fieldkit::vortex

@@ -1,0 +1,49 @@
+#pragma once
+// What vortex3d reports besides METHODS §6: −dE/dt from the energy history, the |ω|-weighted
+// centroid followed continuously across periodic faces, and the two step limits.
+#include <optional>
+#include <vector>
+
+#include "core/Field.hpp"
+#include "core/Vec3.hpp"
+#include "vortex/VortexSpectral.hpp"
+
+namespace fieldkit::vortex {
+
+// −dE/dt at the newest sample from the samples (t, E) so far: with samples n−2, n−1, n
+// (h1 = t_n − t_{n−1}, h2 = t_{n−1} − t_{n−2}) the second-order one-sided difference
+//   E'(t_n) ≈ E_n (2h1 + h2)/(h1 (h1 + h2)) − E_{n−1} (h1 + h2)/(h1 h2) + E_{n−2} h1/(h2 (h1 +
+//   h2)),
+// with two samples the first-order (E_n − E_{n−1})/h1, with one NaN.
+class EnergyRate {
+public:
+    // Adds the sample (t, E) and returns −dE/dt at t.
+    double add(double t, double E);
+    // The last two samples as (t, E, t, E), oldest first, for a restart (empty, 2 or 4 values).
+    std::vector<double> history() const;
+    void restore(const std::vector<double>& history);
+
+private:
+    std::vector<double> t_, e_; // at most the last two samples
+};
+
+// The |ω|-weighted centroid c = Σ|ω_i| x_i / Σ|ω_i| with separations x_i − c taken as minimum
+// images about c itself (fixed-point iteration from the previous centroid, or at first from
+// the circular mean per axis), so c moves continuously out of the box with the vortex.
+class CentroidTracker {
+public:
+    Vec3 update(const VectorField& omega);
+    std::optional<Vec3> last() const { return last_; }
+    void restore(const Vec3& c) { last_ = c; }
+
+private:
+    std::optional<Vec3> last_;
+};
+
+struct StepLimits {
+    double maxSpeedOverDx = 0; // max_i max_a |u_a| / dx_a: Courant number = Δt × this
+    double maxGradient = 0; // ‖∇u‖∞ = max_i max_r Σ_c |∂u_r/∂x_c| (the row-sum norm)
+};
+StepLimits stepLimits(const VectorField& U, const GradientField& gradU);
+
+} // namespace fieldkit::vortex

@@ -1,0 +1,38 @@
+#pragma once
+// Particle-grid transfers of the vortex methods over the kernels of METHODS §1 and
+// vortex/InterpolationKernels.hpp: spreading circulation onto the grid (M4'), sampling grid
+// fields at points (vortex particles, covector back-traces), and remeshing.
+//
+// Spreading is race-free and independent of the thread count (the slab colouring of
+// particles/SlabPlan.hpp, each slab's particles in stored order), as in pic3d's transfers.
+#include <array>
+#include <vector>
+
+#include "core/Field.hpp"
+#include "core/ParticleSet.hpp"
+#include "vortex/InterpolationKernels.hpp"
+#include "vortex/VortexSpectral.hpp"
+
+namespace fieldkit::vortex {
+
+using PointArrays = std::array<std::vector<double>, 3>; // x, y, z of each point
+
+// ω_i = Σ_p α_p M4'((x_i − x_p)/dx) / ΔV over particles that carry alpha.
+void spreadVorticity(const ParticleSet& p, VectorField& omega);
+
+// values[c][q] = f_c(x_q) = Σ_i w_i(x_q) f_c,i with the kernel, for a 3-component field.
+void sampleVector(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
+                  PointArrays& values);
+
+// u and ∇u at the points with M4' (the vortex-in-cell interpolation).
+struct VelocitySamples {
+    PointArrays u;
+    std::array<std::vector<double>, 9> grad; // 3 i + j: ∂u_i/∂x_j
+};
+void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
+                               const PointArrays& x, VelocitySamples& out);
+
+// One particle per cell at the cell centres, alpha = ω_i ΔV, mass = ρ ΔV, v = u_i.
+void particlesOnGrid(const VectorField& omega, const VectorField& u, double rho, ParticleSet& p);
+
+} // namespace fieldkit::vortex

@@ -1,0 +1,150 @@
+#include "LbmFiles.hpp"
+
+#include <cmath>
+
+#include "core/Loop.hpp"
+#include "io/FieldFile.hpp"
+
+namespace fieldkit::lbm3d {
+
+namespace {
+
+std::string latticeName(const Setup& s) {
+    return std::string(lbm::latticeInfo(s.lattice.lattice).name);
+}
+std::string precisionName(const Setup& s) {
+    return s.lattice.precision == lbm::Precision::float32 ? "float" : "double";
+}
+
+void checkFinite(const Field<double>& f, const std::filesystem::path& file,
+                 const std::string& name) {
+    for (std::int64_t n = 0; n < f.size(); ++n)
+        if (!std::isfinite(f.data()[n]))
+            throw InputError(file.string() + ": dataset '" + name +
+                             "' holds a non-finite value; expected finite numbers");
+}
+
+// A restart must continue the run that wrote the populations.
+void checkPopulationsMatch(const io::FieldFileReader& in, const Setup& s) {
+    for (const auto& [attribute, expected] :
+         {std::pair{std::string("lattice"), latticeName(s)},
+          std::pair{std::string("precision"), precisionName(s)}}) {
+        const std::string stored =
+            in.hasAttribute(attribute) ? in.attribute<std::string>(attribute) : std::string("?");
+        if (stored != expected)
+            throw InputError(in.path().string() + ": populations 'f' were written with " +
+                             attribute + " " + stored + "; expected " + expected +
+                             " as system/lbm3dDict says (or start from fields without f)");
+    }
+}
+
+} // namespace
+
+std::filesystem::path fieldsFile(const io::TimeEntry& start) {
+    const auto path = start.path / "fields.h5";
+    if (!std::filesystem::exists(path))
+        throw InputError(path.string() +
+                         ": not found; expected the start time's fields (run setFields)");
+    return path;
+}
+
+bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::uint8_t>& solid) {
+    solid = Field<std::uint8_t>(g, 1, 0, "solid");
+    const io::FieldFileReader in(fields, g);
+    if (!in.has("solid")) return false;
+    in.read("solid", solid);
+    bool any = false;
+    for (std::int64_t n = 0; n < solid.size(); ++n) {
+        if (solid.data()[n] > 1)
+            throw InputError(fields.string() + ": dataset 'solid' holds " +
+                             std::to_string(int(solid.data()[n])) +
+                             "; expected 0 (fluid) or 1 (solid)");
+        any = any || solid.data()[n] == 1;
+    }
+    return any;
+}
+
+Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup& s,
+                lbm::LatticeBoltzmann& lbm) {
+    const io::FieldFileReader in(fields, g);
+    Start start;
+    start.time = in.meta().time;
+    start.step = in.meta().step;
+    if (in.has("f")) {
+        checkPopulationsMatch(in, s);
+        lbm.readPopulations(in, "f");
+        if (!lbm.allFinite())
+            throw InputError(fields.string() + ": dataset 'f' holds a non-finite value");
+        start.fromPopulations = true;
+        ScalarField rho = makeScalarField(g);
+        VectorField U = makeVectorField(g);
+        physicalFields(lbm, s.units, rho, U, nullptr);
+        start.fastestSpeed = parallelMax(g.global(), [&](int i, int j, int k) {
+            return std::sqrt(U(i, j, k, 0) * U(i, j, k, 0) + U(i, j, k, 1) * U(i, j, k, 1) +
+                             U(i, j, k, 2) * U(i, j, k, 2));
+        });
+        return start;
+    }
+    VectorField U = makeVectorField(g, "U");
+    in.read("U", U);
+    checkFinite(U, fields, "U");
+    ScalarField rho = makeScalarField(g, "rho");
+    const bool hasRho = in.has("rho"), hasP = in.has("p");
+    if (hasRho) {
+        in.read("rho", rho);
+        checkFinite(rho, fields, "rho");
+        for (std::int64_t n = 0; n < rho.size(); ++n) {
+            if (!(rho.data()[n] > 0))
+                throw InputError(fields.string() + ": dataset 'rho' holds " +
+                                 std::to_string(rho.data()[n]) + "; expected densities > 0");
+            rho.data()[n] = s.units.densityToLattice(rho.data()[n]);
+        }
+    } else if (hasP) {
+        in.read("p", rho);
+        checkFinite(rho, fields, "p");
+        for (std::int64_t n = 0; n < rho.size(); ++n)
+            rho.data()[n] = s.units.densityFromPressure(rho.data()[n]);
+    }
+    start.fastestSpeed = parallelMax(g.global(), [&](int i, int j, int k) {
+        if (!lbm.isFluid(i, j, k)) return 0.0;
+        return std::sqrt(U(i, j, k, 0) * U(i, j, k, 0) + U(i, j, k, 1) * U(i, j, k, 1) +
+                         U(i, j, k, 2) * U(i, j, k, 2));
+    });
+    for (std::int64_t n = 0; n < U.size(); ++n)
+        U.data()[n] = s.units.velocityToLattice(U.data()[n]);
+    lbm.initialiseEquilibrium(hasRho || hasP ? &rho : nullptr, U);
+    return start;
+}
+
+void physicalFields(const lbm::LatticeBoltzmann& lbm, const lbm::Units& units, ScalarField& rho,
+                    VectorField& U, Field<double>* stress) {
+    lbm.moments(rho, U, stress);
+    for (std::int64_t n = 0; n < rho.size(); ++n)
+        rho.data()[n] = units.densityToPhysical(rho.data()[n]);
+    for (std::int64_t n = 0; n < U.size(); ++n) U.data()[n] = units.velocityToPhysical(U.data()[n]);
+    if (stress)
+        for (std::int64_t n = 0; n < stress->size(); ++n)
+            stress->data()[n] = units.stressToPhysical(stress->data()[n]);
+}
+
+void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Grid& g,
+                    const Setup& s, const lbm::LatticeBoltzmann& lbm,
+                    const Field<std::uint8_t>* solid) {
+    ScalarField rho = makeScalarField(g, "rho");
+    VectorField U = makeVectorField(g, "U");
+    Field<double> stress;
+    if (s.writeStress) stress = Field<double>(g, 6, 0, "stress");
+    physicalFields(lbm, s.units, rho, U, s.writeStress ? &stress : nullptr);
+    io::FieldFileWriter out(dir / "fields.h5", g, meta);
+    out.writeAttribute("lattice", latticeName(s));
+    out.writeAttribute("precision", precisionName(s));
+    out.writeAttribute("tau", s.units.tau());
+    out.write("rho", rho);
+    out.write("U", U);
+    if (s.writeStress) out.write("stress", stress);
+    if (solid) out.write("solid", *solid);
+    lbm.writePopulations(out, "f");
+    out.close();
+}
+
+} // namespace fieldkit::lbm3d

@@ -1,0 +1,10 @@
+#pragma once
+// system/vortex3dDict read into vortex::Settings, with the checks the schema cannot express.
+#include "case/Case.hpp"
+#include "vortex/VortexSettings.hpp"
+
+namespace fieldkit::vortex3d {
+
+vortex::Settings readSettings(const Case& c);
+
+} // namespace fieldkit::vortex3d

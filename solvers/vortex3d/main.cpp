@@ -1,0 +1,156 @@
+// vortex3d: vortex-in-cell and covector (impulse) methods on a periodic box (METHODS.md §5).
+// Each step of vic: Runge-Kutta stages that spread the particles' circulation with M4', solve
+// for u and ∇u by FFT, move the particles and stretch their circulation; then remesh, with the
+// vorticity projected solenoidal, dealiased and diffused. Each step of covector: the backward
+// flow map, the pull-back u* = (∇Φ)ᵀ u(Φ), then the FFT projection with the viscous factor.
+#include <cmath>
+#include <iostream>
+#include <omp.h>
+#include <sstream>
+
+#include "VortexFiles.hpp"
+#include "VortexSolverSettings.hpp"
+#include "case/Case.hpp"
+#include "case/CommandLine.hpp"
+#include "case/SolverDictionaries.hpp"
+#include "diagnostics/DiagnosticsCsv.hpp"
+#include "run/Main.hpp"
+#include "run/Signals.hpp"
+#include "run/SolverRun.hpp"
+
+using namespace fieldkit;
+using namespace fieldkit::vortex;
+using namespace fieldkit::vortex3d;
+
+namespace {
+
+Application vortex3dApplication() {
+    Application app;
+    app.name = "vortex3d";
+    app.synopsis = "Vortex-in-cell and covector (impulse) fluid, velocity from vorticity by FFT, "
+                   "on a periodic box.";
+    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
+                        vortex3dDictSchema()};
+    return app;
+}
+
+const std::vector<std::string> extraColumns{"dissipationFromEnergy", "centroid_x", "centroid_y",
+                                            "centroid_z"};
+
+// One diagnostics row: METHODS §6 on the solver's U and omega, −dE/dt and the centroid.
+void sampleDiagnostics(SolverState& s, const Case& c, double time, DiagnosticsCsv& csv,
+                       Diagnostics& d) {
+    DiagnosticsInput in;
+    in.grid = &c.grid();
+    in.U = &s.U();
+    in.omega = &s.omega();
+    in.rho0 = c.physics().rho;
+    in.nu = c.physics().nu;
+    d = computeDiagnostics(in);
+    const double rate = s.energyRate.add(time, d.kineticEnergy);
+    const Vec3 centre = s.centroid.update(s.omega());
+    csv.write(time, d, {rate, centre[0], centre[1], centre[2]});
+}
+
+// The largest step allowed by maxCo (velocity CFL) and by Δt ‖∇u‖∞ ≤ lagrangianCfl.
+std::optional<double> stableDeltaT(const StepLimits& limits, std::optional<double> maxCo,
+                                   double lagrangianCfl) {
+    std::optional<double> dt;
+    auto lower = [&](double v) { dt = dt ? std::min(*dt, v) : v; };
+    if (maxCo && limits.maxSpeedOverDx > 0) lower(*maxCo / limits.maxSpeedOverDx);
+    if (limits.maxGradient > 0) lower(lagrangianCfl / limits.maxGradient);
+    return dt;
+}
+
+void checkHealthy(const Diagnostics& d, double initialEnergy, std::int64_t step) {
+    const std::string hint = "; the time step is likely too large: reduce deltaT, maxCo or "
+                             "lagrangianCfl";
+    if (!std::isfinite(d.kineticEnergy) || !std::isfinite(d.enstrophy))
+        throw RunError("step " + std::to_string(step) + ": non-finite velocity" + hint);
+    if (initialEnergy > 0 && d.kineticEnergy > 100 * initialEnergy)
+        throw RunError("step " + std::to_string(step) + ": kinetic energy grew more than 100-fold" +
+                       hint);
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+    return runMain("vortex3d", [&] {
+        const CommandLine commandLine = parseCommandLine(argc, argv, vortex3dApplication());
+        const Case vcase(commandLine, "vortex3d");
+        const Settings settings = readSettings(vcase);
+        const Grid& grid = vcase.grid();
+        const double nu = settings.diffusion == Diffusion::none ? 0.0 : vcase.physics().nu;
+        const double rho = vcase.physics().rho;
+
+        Log log(std::cout);
+        log.header("vortex3d", commandLine.invocation, vcase.dir().string(), 1,
+                   omp_get_max_threads());
+        SolverRun run(vcase, "vortex3d", log);
+        VortexSpectral spectral(grid,
+                                vcase.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate,
+                                vcase.fftwWisdomFile());
+
+        SolverState s;
+        const Start start = readStartTime(vcase, settings, run.start(), spectral, s);
+        run.startClock(start.time, start.step);
+        const bool vic = settings.method == Method::vic;
+        log.info("Starting from time " + run.start().name + " with " + std::string(start.from) +
+                 "; method " + (vic ? "vic" : "covector") + ", " +
+                 (settings.dealias ? "2/3-rule dealiasing" : "no dealiasing"));
+        if (vcase.physics().nu > 0 && settings.diffusion == Diffusion::none)
+            log.warning("diffusion = none: the run is inviscid although nu > 0");
+        const StepLimits initial = stepLimits(s.U(), s.gradU());
+        if (!vcase.control().maxCo) {
+            const double dt = vcase.control().deltaT;
+            if (dt * initial.maxSpeedOverDx > 1)
+                throw vcase.controlDict().error("deltaT",
+                                                "a step with Courant number <= 1; it gives " +
+                                                    std::to_string(dt * initial.maxSpeedOverDx));
+            if (dt * initial.maxGradient > settings.lagrangianCfl)
+                throw vcase.controlDict().error(
+                    "deltaT", "deltaT max|grad u| <= lagrangianCfl = " +
+                                  std::to_string(settings.lagrangianCfl) + "; it gives " +
+                                  std::to_string(dt * initial.maxGradient));
+        }
+        log.info("");
+
+        DiagnosticsCsv diagnostics(vcase.postProcessing() / "diagnostics.csv", grid, true,
+                                   extraColumns);
+        Diagnostics d;
+        if (!run.restarted()) sampleDiagnostics(s, vcase, run.clock().time(), diagnostics, d);
+        const double initialEnergy = gridKineticEnergy(s.U(), nullptr, rho);
+
+        while (run.clock().running()) {
+            const StepLimits limits = stepLimits(s.U(), s.gradU());
+            const double dt = run.clock().deltaT(
+                stableDeltaT(limits, vcase.control().maxCo, settings.lagrangianCfl));
+            const std::int64_t step = run.clock().step() + 1;
+            if (vic)
+                vicStep(*s.vic, spectral, settings, nu, rho, dt,
+                        step % settings.remeshInterval == 0);
+            else
+                covectorStep(*s.covector, spectral, settings, nu, dt);
+
+            const bool writeNow = run.clock().advance(dt) || stopRequested();
+            if (writeNow || step % settings.diagnosticsInterval == 0) {
+                sampleDiagnostics(s, vcase, run.clock().time(), diagnostics, d);
+                checkHealthy(d, initialEnergy, step);
+            }
+            if (writeNow) {
+                diagnostics.flush();
+                run.writeTime([&](const std::filesystem::path& dir, const io::FileMeta& meta) {
+                    writeTimeFiles(dir, meta, vcase, settings, s);
+                });
+            }
+            std::ostringstream summary;
+            summary << "deltaT = " << dt << "  Courant = " << dt * limits.maxSpeedOverDx
+                    << "  deltaT |grad u| = " << dt * limits.maxGradient
+                    << "  kineticEnergy = " << d.kineticEnergy << "  enstrophy = " << d.enstrophy;
+            run.reportStep(summary.str(), writeNow);
+            if (stopRequested()) break;
+        }
+        run.finish();
+        return 0;
+    });
+}

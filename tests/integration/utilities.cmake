@@ -1,0 +1,7 @@
+# The post-processing utilities (issue 6): fieldDiagnostics, toVTK, plotDiagnostics, plotSlice.
+fieldkit_integration_test(utilities_fieldDiagnostics_matches_pic3d
+                          utilities/fielddiagnostics_pic3d.sh TIMEOUT 120)
+fieldkit_integration_test(utilities_fieldDiagnostics_closed_forms
+                          utilities/fielddiagnostics_closed_forms.sh TIMEOUT 60)
+fieldkit_integration_test(utilities_toVTK_reads_back_equal utilities/tovtk.sh TIMEOUT 60)
+fieldkit_integration_test(utilities_plots utilities/plots.sh TIMEOUT 60)

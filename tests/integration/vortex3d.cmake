@@ -1,0 +1,17 @@
+# vortex3d (issue 5): the tests of METHODS §5 and §7 on the solver binary.
+set(dir ${CMAKE_CURRENT_SOURCE_DIR}/vortex3d)
+foreach(method vic covector)
+  fieldkit_integration_test(vortex3d_abcInviscid_${method} vortex3d/abcInviscid.sh TIMEOUT 300
+                            ARGS ${method} 32)
+  fieldkit_integration_test(vortex3d_abcInviscid64_${method} vortex3d/abcInviscid.sh LONG
+                            TIMEOUT 3600 ARGS ${method} 64)
+  fieldkit_integration_test(vortex3d_abcViscous_${method} vortex3d/abcViscous.sh TIMEOUT 120
+                            ARGS ${method} spectral)
+  fieldkit_integration_test(vortex3d_taylorGreen2D_${method} vortex3d/taylorGreen2D.sh
+                            TIMEOUT 300 ARGS ${method})
+  fieldkit_integration_test(vortex3d_restart_${method} vortex3d/restart.sh TIMEOUT 120
+                            ARGS ${method} 2)
+endforeach()
+fieldkit_integration_test(vortex3d_abcViscous_vic_pse vortex3d/abcViscous.sh TIMEOUT 120
+                          ARGS vic pse)
+fieldkit_integration_test(vortex3d_badInput vortex3d/badInput.sh TIMEOUT 60)

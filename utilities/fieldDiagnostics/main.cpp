@@ -1,0 +1,170 @@
+// fieldDiagnostics: the METHODS §6 diagnostics of stored time directories, by the library code
+// the solvers use for their in-run rows (computeDiagnostics), so the two agree at written times.
+//
+// Usage: fieldDiagnostics [-case DIR] [-time RANGES | -latestTime]
+//
+// For each selected time: mass, momenta and kinetic energy from particles.h5 when it exists
+// (with APIC's affine part of the angular momentum when the particles carry C, D_p from
+// pic3dDict's kernel), else from the grid velocity U (density from a rho dataset, else
+// physicalProperties' rho); vorticity from an omega dataset when there is one (adding
+// maxDivergenceOmega), else the curl of U. Writes postProcessing/fieldDiagnostics.csv (replaced
+// whole) and prints the table. Spectral curls are planned with FFTW_ESTIMATE: a solver's
+// measured plans differ from them by round-off only.
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <omp.h>
+#include <optional>
+
+#include "case/Case.hpp"
+#include "case/SolverDictionaries.hpp"
+#include "case/TimeSelection.hpp"
+#include "diagnostics/DiagnosticsCsv.hpp"
+#include "io/FieldFile.hpp"
+#include "io/ParticleFile.hpp"
+#include "io/Temporaries.hpp"
+#include "particles/Kernels.hpp"
+#include "run/Log.hpp"
+#include "run/Main.hpp"
+#include "spectral/Spectral.hpp"
+
+using namespace fieldkit;
+
+namespace {
+
+Application fieldDiagnosticsApplication() {
+    Application app;
+    app.name = "fieldDiagnostics";
+    app.synopsis = "The METHODS 6 diagnostics of stored times into "
+                   "postProcessing/fieldDiagnostics.csv, as the solvers compute them.";
+    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
+                        pic3dDictSchema()};
+    addTimeSelectionOptions(app);
+    return app;
+}
+
+struct Sample {
+    double time = 0;
+    Diagnostics diagnostics;
+};
+
+// The diagnostics of one time directory, at the time its fields.h5 records (the solver's
+// clock, not the rounded directory name). kernel: pic3dDict's kernel, read when particles
+// carry C.
+Sample sampleOf(const Case& c, const io::TimeEntry& t, Spectral* spectral,
+                const std::function<KernelType()>& kernel) {
+    const Grid& g = c.grid();
+    const auto fieldsPath = t.path / "fields.h5";
+    if (!std::filesystem::exists(fieldsPath))
+        throw InputError(fieldsPath.string() + ": not found; expected the grid fields of time " +
+                         t.name);
+    const io::FieldFileReader fields(fieldsPath, g);
+    VectorField U(g, 3);
+    fields.read("U", U);
+    std::optional<VectorField> omega;
+    if (fields.has("omega")) fields.read("omega", omega.emplace(g, 3));
+    std::optional<ScalarField> rho;
+    if (fields.has("rho")) fields.read("rho", rho.emplace(g, 1));
+
+    std::optional<ParticleSet> particles;
+    if (std::filesystem::exists(t.path / "particles.h5"))
+        particles = io::readParticles(t.path / "particles.h5", g);
+
+    DiagnosticsInput in;
+    in.grid = &g;
+    in.U = &U;
+    in.omega = omega ? &*omega : nullptr;
+    in.rho = rho ? &*rho : nullptr;
+    in.rho0 = c.physics().rho;
+    in.nu = c.physics().nu;
+    in.particles = particles ? &*particles : nullptr;
+    in.spectral = spectral;
+    if (particles && particles->hasAffine()) {
+        const KernelType k = kernel();
+        in.inertia = [k, &g](const Vec3& x) { return kernelInertia(k, g, x); };
+    }
+    return {fields.meta().time, computeDiagnostics(in)};
+}
+
+bool anyHasOmega(const Case& c, const std::vector<io::TimeEntry>& times) {
+    for (const auto& t : times) {
+        const auto path = t.path / "fields.h5";
+        if (std::filesystem::exists(path) && io::FieldFileReader(path, c.grid()).has("omega"))
+            return true;
+    }
+    return false;
+}
+
+// postProcessing/fieldDiagnostics.csv, replaced whole: the rows go to a hidden temporary that is
+// renamed over the old file only when all are written.
+std::filesystem::path writeCsv(const Case& c, const std::vector<Sample>& samples, bool withOmega) {
+    const auto target = c.postProcessing() / "fieldDiagnostics.csv";
+    std::filesystem::create_directories(target.parent_path());
+    const io::LiveTemporary temp(io::temporaryFor(target));
+    std::filesystem::remove(temp.path());
+    {
+        DiagnosticsCsv csv(temp.path(), c.grid(), withOmega);
+        for (const Sample& s : samples) csv.write(s.time, s.diagnostics);
+        csv.flush();
+    }
+    std::filesystem::rename(temp.path(), target);
+    return target;
+}
+
+void printTable(const std::vector<Sample>& samples, bool withOmega) {
+    std::vector<std::string> columns{"time"};
+    for (const auto& name : diagnosticsColumns(withOmega)) columns.push_back(name);
+    for (const auto& name : columns) std::printf("%-19s", name.c_str());
+    std::printf("\n");
+    for (const Sample& s : samples) {
+        std::printf("%-19.10g", s.time);
+        for (double v : diagnosticsValues(s.diagnostics)) std::printf("%-19.10g", v);
+        std::printf("\n");
+    }
+    std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+    return runMain("fieldDiagnostics", [&] {
+        const CommandLine commandLine = parseCommandLine(argc, argv, fieldDiagnosticsApplication());
+        const TimeSelection selection = timeSelectionFrom(commandLine);
+        const Case c(commandLine);
+        const auto times = selectTimes(c.dir(), selection, c.control().timePrecision);
+
+        Log log(std::cout);
+        log.header("fieldDiagnostics", commandLine.invocation, c.dir().string(), 1,
+                   omp_get_max_threads());
+
+        std::optional<KernelType> kernel;
+        const auto pic3dKernel = [&] {
+            if (!kernel)
+                kernel =
+                    kernelTypeFromName(c.read(pic3dDictSchema(), true).get<std::string>("kernel"));
+            return *kernel;
+        };
+        std::unique_ptr<Spectral> spectral;
+        if (c.grid().fullyPeriodic())
+            spectral = std::make_unique<Spectral>(c.grid(), FftPlanner::estimate);
+        const bool withOmega = anyHasOmega(c, times);
+
+        std::vector<Sample> samples;
+        for (const auto& t : times) {
+            Sample s = sampleOf(c, t, spectral.get(), pic3dKernel);
+            // A time without omega among times with it: no value for its column.
+            if (withOmega && !s.diagnostics.maxDivergenceOmega)
+                s.diagnostics.maxDivergenceOmega = std::numeric_limits<double>::quiet_NaN();
+            samples.push_back(s);
+        }
+        printTable(samples, withOmega);
+        const auto csv = writeCsv(c, samples, withOmega);
+        log.info("");
+        log.info("Wrote " + csv.string() + " (" + std::to_string(samples.size()) + " times)");
+        log.end();
+        return 0;
+    });
+}
