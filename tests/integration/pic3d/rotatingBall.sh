@@ -36,7 +36,7 @@ for run in ("apic_quadratic", "apic_cubic", "pic_quadratic"):
     d = load_csv(f"{scratch}/ball_{run}/postProcessing/diagnostics.csv")
     L = np.stack([d["angularMomentum_x"], d["angularMomentum_y"], d["angularMomentum_z"]], axis=1)
     change = np.max(np.linalg.norm(L - L[0], axis=1)) / np.linalg.norm(L[0])
-    print(f"{run}: {len(d)} rows, max |L - L0|/|L0| = {change:.3e}, L_z(end)/L_z(0) = {L[-1, 2] / L[0, 2]:.6f}")
+    print(f"{run}: {len(d['time'])} rows, max |L - L0|/|L0| = {change:.3e}, L_z(end)/L_z(0) = {L[-1, 2] / L[0, 2]:.6f}")
     if run.startswith("apic") and not change <= 1e-12:
         print(f"FAIL: {run} angular momentum changed by {change:.3e} > 1e-12"); ok = False
     if run.startswith("pic") and not L[-1, 2] / L[0, 2] < 0.99:

@@ -1,0 +1,11 @@
+# The gallery of cases (issue 6): every case's Allrun passes at its tiny size, and Allclean
+# restores the committed case. Arguments: the case, then the directories it runs (default: itself).
+fieldkit_integration_test(cases_taylorGreen2D_allrun_tiny cases/allrun.sh TIMEOUT 120
+                          ARGS taylorGreen2D pic3d lbm3d vortex3d)
+fieldkit_integration_test(cases_shearLayer_allrun_tiny cases/allrun.sh TIMEOUT 120
+                          ARGS shearLayer pic flip apic)
+fieldkit_integration_test(cases_rotatingBlob_allrun_tiny cases/allrun.sh TIMEOUT 120
+                          ARGS rotatingBlob apic pic)
+foreach(case taylorGreen3D lidDrivenCavity sphereDrag vortexRing leapfrogRings)
+  fieldkit_integration_test(cases_${case}_allrun_tiny cases/allrun.sh TIMEOUT 120 ARGS ${case})
+endforeach()
