@@ -4,10 +4,14 @@
 // 2 Q values (read and write), 304 B in FP64 and 152 B in FP32.
 //   build-lbm/bin/benchmarks/bench_lbm --benchmark_counters_tabular=true
 // Arguments of each case: cells per axis, precision (0 FP64, 1 FP32), threads.
+// On a shared machine the wall-clock rates fall with the load; the *_cpu counters divide by the
+// process CPU time instead (times the threads): what the run would give with its cores to
+// itself, a lower bound since OpenMP's spinning at barriers counts as CPU time.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cstring>
+#include <ctime>
 #include <vector>
 
 #include "lbm/LatticeBoltzmann.hpp"
@@ -39,28 +43,36 @@ std::unique_ptr<LatticeBoltzmann> lidDrivenCube(int n, Precision precision) {
 void lidDrivenCubeThroughput(benchmark::State& state) {
     const int n = int(state.range(0));
     const Precision precision = state.range(1) == 0 ? Precision::float64 : Precision::float32;
-    omp_set_num_threads(int(state.range(2)));
+    const int threads = int(state.range(2));
+    omp_set_num_threads(threads);
     auto lbm = lidDrivenCube(n, precision);
     for (int s = 0; s < 3; ++s) lbm->step(); // first touch and warm caches
+    const std::clock_t cpu0 = std::clock();
     for (auto _ : state) lbm->step();
+    const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
     const double cells = double(n) * n * n;
     state.counters["MLUPS"] =
         benchmark::Counter(cells * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["MLUPS_cpu"] = cells * double(state.iterations()) * threads / cpu * 1e-6;
     state.counters["bytesPerUpdate"] = precision == Precision::float64 ? 304 : 152;
 }
 
 // The copy bandwidth (read + write bytes per second) of a 256 MiB array on the same threads.
 void copyBandwidth(benchmark::State& state) {
-    omp_set_num_threads(int(state.range(0)));
+    const int threads = int(state.range(0));
+    omp_set_num_threads(threads);
     const std::size_t count = (std::size_t(256) << 20) / sizeof(double);
     std::vector<double> a(count, 1.0), b(count, 0.0);
+    const std::clock_t cpu0 = std::clock();
     for (auto _ : state) {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < count; ++i) b[i] = a[i];
         benchmark::DoNotOptimize(b.data());
         benchmark::ClobberMemory();
     }
+    const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
     const double bytes = 2.0 * double(count) * sizeof(double);
+    state.counters["GBps_cpu"] = bytes * double(state.iterations()) * threads / cpu * 1e-9;
     state.counters["GBps"] =
         benchmark::Counter(bytes * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
     state.counters["ceilingMLUPS_FP64"] =

@@ -5,14 +5,15 @@
 //   bench_vortex --benchmark_counters_tabular=true   (OMP_NUM_THREADS sets the threads)
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 #include "core/Loop.hpp"
 #include "spectral/Spectral.hpp"
 #include "vortex/CovectorStep.hpp"
 #include "vortex/VicStep.hpp"
+#include "vortex/VortexTransfer.hpp"
 
 using namespace fieldkit;
 using namespace fieldkit::vortex;
@@ -33,23 +34,31 @@ void taylorGreen(const Grid& g, VectorField& u) {
     });
 }
 
-// Seconds per single transform (forward or inverse) of one component.
+// Process CPU seconds, the clock Google Benchmark's CPU time (which `ratio` divides) uses: on
+// the shared machine wall time of a loaded run is several times its CPU time.
+double cpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// CPU seconds per single transform (forward or inverse) of one component.
 double transformSeconds(const Grid& g) {
     Spectral sp(g, FftPlanner::measure);
     VectorField in(g, 3), out(g, 3);
     taylorGreen(g, in);
     sp.roundTripUnnormalised(in, out);
     const int repeats = 10;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpuSeconds();
     for (int r = 0; r < repeats; ++r) sp.roundTripUnnormalised(in, out);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = cpuSeconds() - t0;
     return s / (6.0 * repeats);
 }
 
 void report(benchmark::State& state, double transforms, double perTransform) {
     state.counters["transformsPerStep"] = transforms;
     state.counters["fftLowerBound"] = transforms * perTransform;
-    // time / (iterations × bound): kIsRate divides by the time, kInvert turns it over
+    // CPU time / (iterations × bound): kIsRate divides by the CPU time, kInvert turns it over
     state.counters["ratio"] =
         benchmark::Counter(double(state.iterations()) * transforms * perTransform,
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
@@ -93,6 +102,41 @@ void BM_CovectorStep(benchmark::State& state) {
            perTransform);
 }
 
+// The cell-centre shortcut of vortex/VortexTransfer.hpp against the kernel path it replaces:
+// the same gathers with the points at the centres (range(1) = 1) or moved by 1e-9 dx (0).
+PointArrays centres(const Grid& g, bool exact) {
+    PointArrays x;
+    for (auto& a : x) a.resize(std::size_t(g.cellCount()));
+    std::size_t q = 0;
+    loopSerial(g.global(), [&](int i, int j, int k) {
+        const Vec3 c = g.cellCentre(i, j, k) + (exact ? 0.0 : 1e-9) * g.spacing();
+        for (int a = 0; a < 3; ++a) x[std::size_t(a)][q] = c[a];
+        ++q;
+    });
+    return x;
+}
+
+void BM_VelocityAndGradientGather(benchmark::State& state) {
+    const Grid g = box(int(state.range(0)));
+    VortexSpectral sp(g, FftPlanner::estimate, {});
+    VectorField u(g, 3);
+    GradientField grad = makeGradientField(g);
+    taylorGreen(g, u);
+    sp.gradient(u, grad);
+    const PointArrays x = centres(g, state.range(1) == 1);
+    VelocitySamples out;
+    for (auto _ : state) sampleVelocityAndGradient(u, grad, x, out);
+}
+
+void BM_TraceGather(benchmark::State& state) {
+    const Grid g = box(int(state.range(0)));
+    VectorField u(g, 3);
+    taylorGreen(g, u);
+    const PointArrays x = centres(g, state.range(1) == 1);
+    PointArrays out;
+    for (auto _ : state) sampleVector(u, InterpolationKernel::lagrange6, x, out);
+}
+
 } // namespace
 
 // Args: cells per axis, time scheme (0 rk2, 1 rk3, 2 rk4)[, kernel (0 m4prime, 1 lagrange4,
@@ -104,4 +148,9 @@ BENCHMARK(BM_CovectorStep)
     ->Args({64, 1, 1})
     ->Args({64, 0, 0})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VelocityAndGradientGather)
+    ->Args({64, 0})
+    ->Args({64, 1})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TraceGather)->Args({64, 0})->Args({64, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

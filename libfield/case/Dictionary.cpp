@@ -355,8 +355,10 @@ Dictionary Dictionary::read(const std::filesystem::path& caseDir, const Dictiona
         try {
             po::store(po::parse_config_file(line, desc, false), vm);
         } catch (const po::error&) {
+            // (clang 14 cannot capture a structured binding in a lambda: compare by name.)
+            const std::string& name = key;
             const auto& spec = *std::find_if(schema.keys().begin(), schema.keys().end(),
-                                             [&](const auto& k) { return k.key == key; });
+                                             [&](const auto& k) { return k.key == name; });
             throw InputError(where + "expected " + spec.expected);
         }
         dict.origin_[key] = "command line";

@@ -1,52 +1,112 @@
 #pragma once
 // The pointwise maths of METHODS §4 for one node: moments, equilibrium and the Guo forcing term.
-// Lattice units; `f` is the node's Q populations, `F` the force density ρ g.
+// Lattice units; `f` is the node's Q populations, `F` the force density ρ g. The value type V is
+// double, or a pack of doubles (Simd.hpp) when the kernel updates several nodes of a row
+// at once.
+// Terms with a lattice component c_a = 0 are left out at compile time rather than multiplied by
+// zero: 0·x does not fold under IEEE rules, and those products were most of the kernel's flops.
+#include <type_traits>
+#include <utility>
+
 #include "lbm/Lattice.hpp"
 
 namespace fieldkit::lbm {
 
-// ρ and ρu = Σ c f + F/2 of one node.
-struct NodeMoments {
-    double rho;
-    double u[3];
+// The arithmetic type of V: V itself for a scalar, the lane type of a pack. Constants are cast
+// to it, so that the same code would serve a float pack (Simd.hpp says why FP32 uses double).
+template <class V>
+struct Scalar {
+    using type = std::remove_cvref_t<decltype(std::declval<V>()[0])>;
 };
+template <>
+struct Scalar<double> {
+    using type = double;
+};
+template <>
+struct Scalar<float> {
+    using type = float;
+};
+template <class V>
+using ScalarOf = typename Scalar<V>::type;
 
+// ρ and ρu = Σ c f + F/2 of one node.
+template <class V>
+struct NodeMomentsOf {
+    V rho;
+    V u[3];
+};
+using NodeMoments = NodeMomentsOf<double>;
+
+// acc + c x for a lattice component c ∈ {−1, 0, 1}; `first` when acc holds nothing yet.
+template <int c, bool first, class V>
+[[gnu::always_inline]] inline V addComponent(V acc, V x) {
+    if constexpr (c == 0)
+        return acc;
+    else if constexpr (first)
+        return c > 0 ? x : -x;
+    else
+        return c > 0 ? acc + x : acc - x;
+}
+
+// c_q · x over the non-zero components of c_q (0 for the rest direction).
+template <class L, int q, class V>
+[[gnu::always_inline]] inline V cDot(const V* x) {
+    constexpr int cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];
+    V acc{};
+    acc = addComponent<cx, true>(acc, x[0]);
+    acc = addComponent<cy, cx == 0>(acc, x[1]);
+    acc = addComponent < cz, cx == 0 && cy == 0 > (acc, x[2]);
+    return acc;
+}
+
+// The first direction with a non-zero component along an axis.
 template <class L>
-[[gnu::always_inline]] inline NodeMoments nodeMoments(const double* f, const double* g) {
-    double rho = 0, jx = 0, jy = 0, jz = 0;
-    forEachDirection<L::Q>([&](auto qc) __attribute__((always_inline)) {
-        constexpr int q = decltype(qc)::value;
+constexpr int firstAlong(int axis) {
+    int q = 0;
+    while (L::c[std::size_t(q)][std::size_t(axis)] == 0) ++q;
+    return q;
+}
+
+template <class L, class V>
+[[gnu::always_inline]] inline NodeMomentsOf<V> nodeMoments(const V* f, const double* g) {
+    V rho = f[0], j[3] = {};
+    forEachDirection<L::Q - 1>([&](auto pc) __attribute__((always_inline)) {
+        constexpr int q = decltype(pc)::value + 1;
         rho += f[q];
-        jx += L::c[q][0] * f[q];
-        jy += L::c[q][1] * f[q];
-        jz += L::c[q][2] * f[q];
+        j[0] = addComponent<L::c[q][0], q == firstAlong<L>(0)>(j[0], f[q]);
+        j[1] = addComponent<L::c[q][1], q == firstAlong<L>(1)>(j[1], f[q]);
+        j[2] = addComponent<L::c[q][2], q == firstAlong<L>(2)>(j[2], f[q]);
     });
-    const double inv = 1.0 / rho;
+    using S = ScalarOf<V>;
+    const V inv = S(1) / rho;
     // F = ρ g, so (Σ c f + F/2)/ρ = Σ c f/ρ + g/2.
-    return {rho, {jx * inv + 0.5 * g[0], jy * inv + 0.5 * g[1], jz * inv + 0.5 * g[2]}};
+    return {rho,
+            {j[0] * inv + S(0.5 * g[0]), j[1] * inv + S(0.5 * g[1]), j[2] * inv + S(0.5 * g[2])}};
 }
 
 // Direction q is a template argument so that c_q and w_q are constants in the kernels.
 // f_q^eq = w_q ρ (1 + c·u/c_s² + (c·u)²/(2c_s⁴) − u·u/(2c_s²)).
-template <class L, int q>
-[[gnu::always_inline]] inline double equilibrium(double rho, const double* u, double usq) {
-    const double cu = L::c[q][0] * u[0] + L::c[q][1] * u[1] + L::c[q][2] * u[2];
-    return L::w[q] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * usq);
+template <class L, int q, class V>
+[[gnu::always_inline]] inline V equilibrium(V rho, const V* u, V usq) {
+    using S = ScalarOf<V>;
+    if constexpr (q == 0) {
+        return S(L::w[q]) * rho * (S(1) - S(1.5) * usq);
+    } else {
+        const V cu = cDot<L, q>(u);
+        return S(L::w[q]) * rho * (S(1) + S(3) * cu + S(4.5) * cu * cu - S(1.5) * usq);
+    }
 }
 
 // S_q = w_q [ (c − u)/c_s² + (c·u) c/c_s⁴ ] · F.
-template <class L, int q>
-[[gnu::always_inline]] inline double guoSource(const double* u, const double* F) {
-    const double cu = L::c[q][0] * u[0] + L::c[q][1] * u[1] + L::c[q][2] * u[2];
-    constexpr double cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];
-    return L::w[q] * ((3.0 * (cx - u[0]) + 9.0 * cu * cx) * F[0] +
-                      (3.0 * (cy - u[1]) + 9.0 * cu * cy) * F[1] +
-                      (3.0 * (cz - u[2]) + 9.0 * cu * cz) * F[2]);
+template <class L, int q, class V>
+[[gnu::always_inline]] inline V guoSource(const V* u, const V* F) {
+    using S = ScalarOf<V>;
+    const V cu = cDot<L, q>(u);
+    constexpr S cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];
+    return S(L::w[q]) * ((S(3) * (cx - u[0]) + S(9) * cu * cx) * F[0] +
+                         (S(3) * (cy - u[1]) + S(9) * cu * cy) * F[1] +
+                         (S(3) * (cz - u[2]) + S(9) * cu * cz) * F[2]);
 }
-
-} // namespace fieldkit::lbm
-
-namespace fieldkit::lbm {
 
 // The same for a direction known only at run time (moments, output).
 template <class L>

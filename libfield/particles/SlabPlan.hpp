@@ -20,7 +20,7 @@ struct SlabPlan {
     static constexpr int maxSlabs = 1024; // plenty of parallel slack; slab ids fit 16 bits
     int axis = 2;
     int slabs = 1;
-    std::vector<std::size_t> begin;   // slab s owns order[begin[s], begin[s + 1])
+    std::vector<std::size_t> begin;   // slab s owns particle(q), q in [begin[s], begin[s + 1])
     std::vector<std::uint32_t> order; // particle indices grouped by slab, stored order within;
                                       // empty when the particles are already grouped (sorted)
 

@@ -9,7 +9,8 @@
 // Results are deterministic and independent of the thread count: particle-to-grid splits the
 // grid into fixed slabs along its longest axis, runs the even slabs and then the odd ones in
 // parallel (slabs of one colour have disjoint footprints), and adds each slab's particles in
-// their stored order. Call sortByCell now and then so that this order is also cache friendly.
+// their stored order. Call sortByCell (particles/ParticleSort.hpp) now and then so that this
+// order is also cache friendly.
 #include <optional>
 #include <string_view>
 

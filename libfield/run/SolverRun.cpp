@@ -1,5 +1,6 @@
 #include "run/SolverRun.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/Csv.hpp"
@@ -35,8 +36,11 @@ SolverRun::SolverRun(const Case& c, std::string solver, Log& log)
     io::removeStaleTemporaries(c.dir());
     start_ = findStartTime(c);
     restarted_ = start_.value > c.control().startTime;
-    // Rows after the start time belong to a run being replaced.
-    io::truncatePostProcessing(c.dir(), start_.value);
+    // Rows after the start time belong to a run being replaced. A run that is not a restart
+    // writes the start time's row itself, so that row goes too (else a run killed before its
+    // first write, then run again, would leave the start row twice).
+    const double margin = restarted_ ? 0.0 : 1e-9 * std::max(1.0, std::abs(start_.value));
+    io::truncatePostProcessing(c.dir(), start_.value - margin);
     installStopHandlers();
 }
 

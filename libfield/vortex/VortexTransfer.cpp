@@ -29,14 +29,50 @@ void requireSameSize(const PointArrays& x) {
         throw std::invalid_argument("vortex: point arrays of different lengths");
 }
 
+// values[c][q] = f_c at node q, for sampled fields the points of which are the cell centres.
+template <std::size_t N>
+void copyNodeValues(const Field<double>& f, std::array<std::vector<double>, N>& values) {
+    const Grid& grid = f.grid();
+    const NodeNumbering number(grid);
+    const auto v = f.view();
+    for (auto& a : values) a.resize(std::size_t(grid.cellCount()));
+    parallelFor(grid.global(), [&](int i, int j, int k) {
+        const std::size_t q = std::size_t(number(i, j, k));
+        for (std::size_t c = 0; c < N; ++c) values[c][q] = v(i, j, k, int(c));
+    });
+}
+
 } // namespace
+
+bool onCellCentres(const Grid& grid, const PointArrays& x) {
+    if (x[0].size() != std::size_t(grid.cellCount())) return false;
+    const NodeNumbering number(grid);
+    const Index3 n = grid.cells();
+    for (int k = 0; k < n[2]; ++k) // serial with an early exit: moved points fail at once
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i) {
+                const std::size_t q = std::size_t(number(i, j, k));
+                const Vec3 c = grid.cellCentre(i, j, k);
+                if (x[0][q] != c[0] || x[1][q] != c[1] || x[2][q] != c[2]) return false;
+            }
+    return true;
+}
 
 void spreadVorticity(const ParticleSet& p, VectorField& omega) {
     requireWholeGrid(omega, 3, "omega");
     if (!p.hasCirculation()) throw std::invalid_argument("spreadVorticity: particles lack alpha");
     const Grid& grid = omega.grid();
-    const StencilGrid g(grid);
     const NodeNumbering number(grid);
+    const double invVolume = 1.0 / grid.cellVolume();
+    if (onCellCentres(grid, p.x)) {
+        auto w = omega.view();
+        parallelFor(grid.global(), [&](int i, int j, int k) {
+            const std::size_t q = std::size_t(number(i, j, k));
+            for (int c = 0; c < 3; ++c) w(i, j, k, c) = p.alpha[std::size_t(c)][q] * invVolume;
+        });
+        return;
+    }
+    const StencilGrid g(grid);
     NodeBuffer4 acc = makeNodeBuffer<4>(grid, [](int, int, int, Node4&) {});
     const SlabPlan plan = planSlabs(p, g);
     const double* x0 = p.x[0].data();
@@ -45,7 +81,6 @@ void spreadVorticity(const ParticleSet& p, VectorField& omega) {
     const double* a0 = p.alpha[0].data();
     const double* a1 = p.alpha[1].data();
     const double* a2 = p.alpha[2].data();
-    const double invVolume = 1.0 / grid.cellVolume();
     constexpr int W = M4PrimeKernel::width;
     for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1)
@@ -78,6 +113,10 @@ void sampleVector(const VectorField& f, InterpolationKernel kernel, const PointA
     requireWholeGrid(f, 3, "the sampled field");
     requireSameSize(x);
     const Grid& grid = f.grid();
+    if (onCellCentres(grid, x)) {
+        copyNodeValues(f, values);
+        return;
+    }
     const auto v = f.view();
     const NodeBuffer4 nodes = makeNodeBuffer<4>(grid, [&](int i, int j, int k, Node4& n) {
         n = Node4{v(i, j, k, 0), v(i, j, k, 1), v(i, j, k, 2), 0.0};
@@ -105,6 +144,11 @@ void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
     requireWholeGrid(gradU, 9, "gradU");
     requireSameSize(x);
     const Grid& grid = u.grid();
+    if (onCellCentres(grid, x)) {
+        copyNodeValues(u, out.u);
+        copyNodeValues(gradU, out.grad);
+        return;
+    }
     const auto uv = u.view();
     const auto gv = gradU.view();
     NodeBuffer<Node16> nodes(std::size_t(grid.cellCount()));

@@ -17,6 +17,13 @@ namespace fieldkit::vortex {
 
 using PointArrays = std::array<std::vector<double>, 3>; // x, y, z of each point
 
+// Every kernel here interpolates (weight 1 on a node the point sits on, 0 elsewhere), so when
+// the points are exactly the cell centres in node order (particles just remeshed, the first
+// stage of a back-trace) spreading and sampling reduce to copies of the node values; the
+// functions below take that path, which differs from the general one by round-off only (the
+// weights of a point at a centre are 1 and 0 to round-off) and depends on the points alone.
+bool onCellCentres(const Grid& grid, const PointArrays& x);
+
 // ω_i = Σ_p α_p M4'((x_i − x_p)/dx) / ΔV over particles that carry alpha.
 void spreadVorticity(const ParticleSet& p, VectorField& omega);
 

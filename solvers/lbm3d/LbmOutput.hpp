@@ -15,7 +15,8 @@ class Output {
 public:
     Output(const Case& c, const Setup& s, bool obstacles);
     // Samples the state: a diagnostics row, and a forces row when there are obstacles.
-    // Throws RunError naming the step when a value is not finite.
+    // Throws RunError naming the step when a value is not finite, the mass is not positive or the
+    // mean speed exceeds the lattice speed of sound, or a density is negative (a blow-up).
     Diagnostics sample(double time, std::int64_t step, const lbm::LatticeBoltzmann& lbm);
     void flush();
 

@@ -82,7 +82,9 @@ int main(int argc, char* argv[]) {
         while (run.clock().running()) {
             lbm->step(); // stream, collide, boundaries
             ++steps;
-            const bool writeNow = run.clock().advance(setup.control.deltaT) || stopRequested();
+            // Read the stop flag once: a signal arriving later in the step is served by the next.
+            const bool stopping = stopRequested();
+            const bool writeNow = run.clock().advance(setup.control.deltaT) || stopping;
             if (writeNow || run.clock().step() % setup.diagnosticsInterval == 0)
                 d = output.sample(run.clock().time(), run.clock().step(), *lbm);
             if (writeNow) {
@@ -95,7 +97,7 @@ int main(int argc, char* argv[]) {
             summary << "mass = " << d.mass << "  kineticEnergy = " << d.kineticEnergy
                     << "  maxDivergence = " << d.maxDivergence;
             run.reportStep(summary.str(), writeNow);
-            if (stopRequested()) break;
+            if (stopping) break;
         }
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();

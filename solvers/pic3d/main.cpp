@@ -123,7 +123,9 @@ int main(int argc, char* argv[]) {
             projectVelocity(s, settings, spectral.get(), physics.rho, dt); // 4
             transferToParticles(s, settings);                              // 5
 
-            const bool writeNow = run.clock().advance(dt) || stopRequested();
+            // Read the stop flag once: a signal arriving later in the step is served by the next.
+            const bool stopping = stopRequested();
+            const bool writeNow = run.clock().advance(dt) || stopping;
             const bool sample = writeNow || run.clock().step() % settings.diagnosticsInterval == 0;
             if (sample) {
                 d = diagnosticsOf(s, pcase, settings, spectral.get());
@@ -141,7 +143,7 @@ int main(int argc, char* argv[]) {
                     << "  kineticEnergy = " << d.kineticEnergy
                     << "  maxDivergence = " << d.maxDivergence;
             run.reportStep(summary.str(), writeNow);
-            if (stopRequested()) break;
+            if (stopping) break;
         }
         run.finish();
         return 0;

@@ -132,7 +132,9 @@ int main(int argc, char* argv[]) {
             else
                 covectorStep(*s.covector, spectral, settings, nu, dt);
 
-            const bool writeNow = run.clock().advance(dt) || stopRequested();
+            // Read the stop flag once: a signal arriving later in the step is served by the next.
+            const bool stopping = stopRequested();
+            const bool writeNow = run.clock().advance(dt) || stopping;
             if (writeNow || step % settings.diagnosticsInterval == 0) {
                 sampleDiagnostics(s, vcase, run.clock().time(), diagnostics, d);
                 checkHealthy(d, initialEnergy, step);
@@ -148,7 +150,7 @@ int main(int argc, char* argv[]) {
                     << "  deltaT |grad u| = " << dt * limits.maxGradient
                     << "  kineticEnergy = " << d.kineticEnergy << "  enstrophy = " << d.enstrophy;
             run.reportStep(summary.str(), writeNow);
-            if (stopRequested()) break;
+            if (stopping) break;
         }
         run.finish();
         return 0;

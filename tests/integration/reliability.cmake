@@ -1,4 +1,15 @@
-# Reliability: signals, kills mid-write, exact restarts (scripts in reliability/).
+# Reliability: bad input, signals, kills mid-write, exact restarts, blow-ups, failed writes
+# (scripts in reliability/; docs/RELIABILITY.md).
+if(TARGET pic3d AND TARGET lbm3d AND TARGET vortex3d AND TARGET setFields
+   AND TARGET fieldDiagnostics AND TARGET toVTK)
+  fieldkit_integration_test(bad_input_rejected_with_one_line reliability/bad_input.sh TIMEOUT 120)
+  fieldkit_integration_test(write_failures_keep_earlier_times reliability/write_failures.sh
+                            TIMEOUT 300)
+  fieldkit_integration_test(lbm3d_signals_and_kills reliability/signals_and_kills.sh TIMEOUT 300
+                            ARGS lbm3d)
+  fieldkit_integration_test(vortex3d_signals_and_kills reliability/signals_and_kills.sh
+                            TIMEOUT 400 ARGS vortex3d)
+endif()
 if(TARGET pic3d AND TARGET setFields)
   fieldkit_integration_test(pic3d_signals_and_kills reliability/pic3d_signals.sh TIMEOUT 300)
 endif()

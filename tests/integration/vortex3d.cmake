@@ -15,3 +15,14 @@ endforeach()
 fieldkit_integration_test(vortex3d_abcViscous_vic_pse vortex3d/abcViscous.sh TIMEOUT 120
                           ARGS vic pse)
 fieldkit_integration_test(vortex3d_badInput vortex3d/badInput.sh TIMEOUT 60)
+# Validation runs (label long; measured cost and results in docs/validation/vortex3d.md).
+# The ring at the issue's resolution: δ₀ = 3 dx, R = 8 δ₀, L = 8R: 192³.
+fieldkit_integration_test(vortex3d_vortexRing_covector vortex3d/vortexRing.sh LONG TIMEOUT 14400
+                          ARGS covector 192)
+# δ₀ = 2 dx (128³): below the issue's 3 dx, measured −1.48 % in 14 min wall here.
+fieldkit_integration_test(vortex3d_vortexRing128_covector vortex3d/vortexRing.sh LONG
+                          TIMEOUT 7200 ARGS covector 128)
+foreach(method vic covector)
+  fieldkit_integration_test(vortex3d_taylorGreen3D64_${method} vortex3d/taylorGreen3D.sh LONG
+                            TIMEOUT 7200 ARGS ${method} 64)
+endforeach()

@@ -251,3 +251,48 @@ TEST(Covector, InviscidAbcStepKeepsTheFlowToInterpolationError) {
     EXPECT_LT(maxDifference(s.U, u0), 1e-3 * maxAbs(u0));
     EXPECT_LT(spectralDivergence(s.U), 1e-12 * maxAbs(u0));
 }
+
+TEST(VortexTransfer, CellCentreShortcutEqualsTheGeneralKernelPathToRoundOff) {
+    // Points at the cell centres in node order take the copy path; the same points in reverse
+    // order take the kernel path. Both must agree to round-off (the kernels interpolate).
+    const Grid g = periodicBox(8);
+    VectorField u(g, 3), omega(g, 3), spreadFast(g, 3), spreadGeneral(g, 3);
+    mixedFlow(g, u);
+    VortexSpectral sp(g, FftPlanner::estimate, {});
+    GradientField grad = makeGradientField(g);
+    sp.gradient(u, grad);
+    vorticityFromGradient(grad, omega);
+    ParticleSet p;
+    particlesOnGrid(omega, u, 1.0, p);
+    ASSERT_TRUE(onCellCentres(g, p.x));
+    ParticleSet reversed = p;
+    const std::size_t n = p.size();
+    for (int c = 0; c < 3; ++c)
+        for (std::size_t q = 0; q < n; ++q) {
+            reversed.x[std::size_t(c)][q] = p.x[std::size_t(c)][n - 1 - q];
+            reversed.alpha[std::size_t(c)][q] = p.alpha[std::size_t(c)][n - 1 - q];
+        }
+    ASSERT_FALSE(onCellCentres(g, reversed.x));
+    const double scale = maxAbs(omega);
+    spreadVorticity(p, spreadFast);
+    spreadVorticity(reversed, spreadGeneral);
+    EXPECT_LT(maxDifference(spreadFast, spreadGeneral), 1e-13 * scale);
+    EXPECT_LT(maxDifference(spreadFast, omega), 1e-13 * scale);
+    for (InterpolationKernel k : {InterpolationKernel::m4prime, InterpolationKernel::lagrange4,
+                                  InterpolationKernel::lagrange6}) {
+        PointArrays fast, general;
+        sampleVector(u, k, p.x, fast);
+        sampleVector(u, k, reversed.x, general);
+        for (int c = 0; c < 3; ++c)
+            for (std::size_t q = 0; q < n; ++q)
+                EXPECT_NEAR(fast[std::size_t(c)][q], general[std::size_t(c)][n - 1 - q], 1e-13)
+                    << toString(k);
+    }
+    VelocitySamples fast, general;
+    sampleVelocityAndGradient(u, grad, p.x, fast);
+    sampleVelocityAndGradient(u, grad, reversed.x, general);
+    for (int c = 0; c < 9; ++c)
+        for (std::size_t q = 0; q < n; ++q)
+            EXPECT_NEAR(fast.grad[std::size_t(c)][q], general.grad[std::size_t(c)][n - 1 - q],
+                        1e-13);
+}
