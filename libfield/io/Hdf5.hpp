@@ -117,7 +117,8 @@ std::vector<std::int64_t> readInt64s(hid_t obj, const Context& ctx, const std::s
                                      std::size_t count);
 std::vector<std::uint64_t> readUInt64s(hid_t obj, const Context& ctx, const std::string& name,
                                        std::size_t count);
-std::string readString(hid_t obj, const Context& ctx, const std::string& name);
+std::string readString(hid_t obj, const Context& ctx, const std::string& name,
+                       bool readVariableLength = true);
 
 // Dataset names are plain link names in the root group.
 void checkName(const std::string& name);

@@ -69,7 +69,9 @@ FileMeta readMeta(hid_t file, const Context& ctx, const Grid& expected) {
     FileMeta meta;
     meta.time = readDoubles(file, ctx, "time", 1)[0];
     meta.step = readInt64s(file, ctx, "step", 1)[0];
-    meta.solver = readString(file, ctx, "solver");
+    // Informational only: a variable-length string is not read, since libhdf5 1.10 can crash
+    // on a damaged one (its global heap is not checksummed); fieldkit writes fixed-length ones.
+    meta.solver = readString(file, ctx, "solver", false);
 
     const auto cells = readInt64s(file, ctx, "cells", 3);
     const auto origin = readDoubles(file, ctx, "origin", 3);
@@ -142,7 +144,7 @@ std::vector<std::uint64_t> readUInt64s(hid_t obj, const Context& ctx, const std:
                                       "uint64");
 }
 
-std::string readString(hid_t obj, const Context& ctx, const std::string& name) {
+std::string readString(hid_t obj, const Context& ctx, const std::string& name, bool readVariableLength) {
     Handle attr = openAttribute(obj, ctx, name, "string");
     Handle type = checked(H5Aget_type(attr.get()), H5Tclose, ctx, "attribute '" + name + "'");
     Handle space = checked(H5Aget_space(attr.get()), H5Sclose, ctx, "attribute '" + name + "'");
@@ -150,6 +152,7 @@ std::string readString(hid_t obj, const Context& ctx, const std::string& name) {
         ctx.fail("attribute '" + name + "' is " + typeName(type.get()) + ", expected a string");
     const htri_t variable = H5Tis_variable_str(type.get());
     if (variable < 0) ctx.fail("attribute '" + name + "': cannot read string type");
+    if (variable > 0 && !readVariableLength) return {};
     if (variable > 0) { // as h5py writes by default
         char* text = nullptr;
         checked(H5Aread(attr.get(), type.get(), &text), ctx,
