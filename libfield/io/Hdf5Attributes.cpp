@@ -144,7 +144,8 @@ std::vector<std::uint64_t> readUInt64s(hid_t obj, const Context& ctx, const std:
                                       "uint64");
 }
 
-std::string readString(hid_t obj, const Context& ctx, const std::string& name, bool readVariableLength) {
+std::string readString(hid_t obj, const Context& ctx, const std::string& name,
+                       bool readVariableLength) {
     Handle attr = openAttribute(obj, ctx, name, "string");
     Handle type = checked(H5Aget_type(attr.get()), H5Tclose, ctx, "attribute '" + name + "'");
     Handle space = checked(H5Aget_space(attr.get()), H5Sclose, ctx, "attribute '" + name + "'");
