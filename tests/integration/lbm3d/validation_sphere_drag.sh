@@ -1,0 +1,124 @@
+#!/bin/bash
+# Sphere drag at Re = 20 and 100 (lbm3d, D3Q19 TRT) against Schiller-Naumann
+# Cd = 24/Re (1 + 0.15 Re^0.687): 2.61 and 1.09 (../shared/reference/README.md).
+# D = 20 cells, lattice inlet speed 0.05; a channel 8D long (velocity inlet 3D upstream of the
+# centre, pressure outlet 5D downstream) with periodic sides of width H, i.e. a square array of
+# spheres H apart. The blockage correction: Cd is measured at H = 3D, 4D and 6D and fitted by
+# Cd(H) = Cd_inf + a (D/H)^p (three points, three unknowns); Cd_inf is compared with 5 %.
+# Cd is the mean over the last writeInterval of the run (steady flow at these Re).
+# Usage: validation_sphere_drag.sh [RE ...]   (default 20 100)
+set -euo pipefail
+: "${FIELDKIT_BIN:?}" "${FIELDKIT_SCRATCH:?}"
+export PATH="$FIELDKIT_BIN:$PATH"
+res=("$@")
+[ ${#res[@]} -gt 0 ] || res=(20 100)
+mkdir -p "$FIELDKIT_SCRATCH"
+cd "$FIELDKIT_SCRATCH"
+
+cells_per_d=${SPHERE_CELLS_PER_D:-20} # the smoke check of this script uses 4
+dt=$(awk "BEGIN { print 0.05 / $cells_per_d }") # U = 1, D = 1: lattice speed 0.05
+make_case() { # DIR RE H_OVER_D END
+  local dir=$1 re=$2 h=$3 end=$4
+  local ny=$((h * cells_per_d)) nx=$((8 * cells_per_d))
+  rm -rf "$dir" && mkdir -p "$dir/system" "$dir/constant"
+  cat > "$dir/system/controlDict" <<CD
+application = lbm3d
+endTime = $end
+deltaT = $dt
+writeInterval = $(awk "BEGIN { print $end / 4 }")
+fftwPlanner = estimate
+CD
+  cat > "$dir/system/meshDict" <<MD
+cells = $nx $ny $ny
+length = 8 $h $h
+[boundary]
+xmin = inlet
+xmax = outlet
+[boundary.xmin]
+velocity = 1 0 0
+MD
+  cat > "$dir/system/lbm3dDict" <<LD
+lattice = D3Q19
+collision = trt
+diagnosticsInterval = 100
+referenceVelocity = 1
+referenceArea = 0.7853981633974483
+LD
+  echo "nu = $(awk "BEGIN { printf \"%.17g\", 1 / $re }")" > "$dir/constant/physicalProperties"
+  cat > "$dir/system/setFieldsDict" <<SF
+[initial]
+type = uniform
+velocity = 1 0 0
+[region.sphere]
+shape = sphere
+centre = 3 $(awk "BEGIN { print $h / 2 }") $(awk "BEGIN { print $h / 2 }")
+radius = 0.5
+solid = true
+SF
+}
+
+for re in "${res[@]}"; do
+  end=10
+  [ "$re" -ge 100 ] && end=15
+  for h in 3 4 6; do
+    dir="sphere_Re${re}_H${h}"
+    if [ -f "$dir/postProcessing/forces.csv" ] && [ -d "$dir/$end" ]; then continue; fi
+    make_case "$dir" "$re" "$h" "$end"
+    setFields -case "$dir" > "$dir/log.setFields"
+    echo "running $dir"
+    lbm3d -case "$dir" > "$dir/log.lbm3d"
+    grep MLUPS "$dir/log.lbm3d" || true
+  done
+done
+
+/usr/bin/python3 - "${res[@]}" <<'PY'
+import sys
+import numpy as np
+
+def forces(case):
+    rows = [l for l in open(f"{case}/postProcessing/forces.csv") if l.strip() and not l.startswith("#")]
+    head = rows[0].strip().split(",")
+    data = np.array([[float(v) for v in r.split(",")] for r in rows[1:]])
+    return {h: data[:, i] for i, h in enumerate(head)}
+
+def fit(lams, cds):
+    """Cd = Cd_inf + a lam^p through three points; p by bisection on the ratio of differences."""
+    (l1, l2, l3), (c1, c2, c3) = lams, cds
+    target = (c1 - c2) / (c2 - c3)
+    ratio = lambda p: (l1**p - l2**p) / (l2**p - l3**p)
+    lo, hi = 0.05, 8.0
+    if not (min(ratio(lo), ratio(hi)) < target < max(ratio(lo), ratio(hi))):
+        return None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if (ratio(mid) - target) * (ratio(lo) - target) > 0: lo = mid
+        else: hi = mid
+    p = 0.5 * (lo + hi)
+    a = (c1 - c2) / (l1**p - l2**p)
+    return c3 - a * l3**p, a, p
+
+ok = True
+for re in map(int, sys.argv[1:]):
+    end = 15 if re >= 100 else 10
+    reference = 24 / re * (1 + 0.15 * re**0.687)
+    lams, cds = [], []
+    print(f"Re = {re}: Schiller-Naumann Cd = {reference:.4f}")
+    for h in (3, 4, 6):
+        f = forces(f"sphere_Re{re}_H{h}")
+        t, cd = f["time"], f["Cd"]
+        last = cd[t >= 0.75 * end].mean()
+        before = cd[(t >= 0.5 * end) & (t < 0.75 * end)].mean()
+        lams.append(1 / h); cds.append(last)
+        print(f"  H = {h}D: Cd = {last:.4f} (mean over t in [{0.75 * end:g}, {end:g}]; "
+              f"change from the quarter before {100 * (last - before) / last:+.2f} %)")
+    result = fit(lams, cds)
+    if result is None:
+        print("  FAIL: Cd(H) is not monotone in D/H; no blockage fit"); ok = False; continue
+    cd_inf, a, p = result
+    err = (cd_inf - reference) / reference
+    print(f"  fit Cd(H) = Cd_inf + a (D/H)^p: Cd_inf = {cd_inf:.4f}, a = {a:.4f}, p = {p:.3f}; "
+          f"error against Schiller-Naumann {100 * err:+.2f} %")
+    if abs(err) > 0.05:
+        print("  FAIL: Cd_inf not within 5 % of Schiller-Naumann"); ok = False
+sys.exit(0 if ok else 1)
+PY
