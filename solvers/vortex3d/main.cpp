@@ -62,13 +62,19 @@ std::optional<double> stableDeltaT(const StepLimits& limits, std::optional<doubl
     return dt;
 }
 
-void checkHealthy(const Diagnostics& d, double initialEnergy, std::int64_t step) {
+// Stops a run that has blown up before anything bad is written. Without forcing, kinetic energy
+// cannot grow (dE/dt = -2 nu enstrophy, METHODS 6): remeshing, interpolation and dealiasing change
+// it by discretisation error only, far below the factor 2 that marks an unstable step.
+void checkHealthy(const Diagnostics& d, double initialEnergy, std::int64_t step, double time) {
+    const std::string where =
+        "step " + std::to_string(step) + " (time " + std::to_string(time) + ")";
     const std::string hint = "; the time step is likely too large: reduce deltaT, maxCo or "
-                             "lagrangianCfl";
+                             "lagrangianCfl; the last written time is kept";
     if (!std::isfinite(d.kineticEnergy) || !std::isfinite(d.enstrophy))
-        throw RunError("step " + std::to_string(step) + ": non-finite velocity" + hint);
-    if (initialEnergy > 0 && d.kineticEnergy > 100 * initialEnergy)
-        throw RunError("step " + std::to_string(step) + ": kinetic energy grew more than 100-fold" +
+        throw RunError(where + ": non-finite velocity" + hint);
+    if (initialEnergy > 0 && d.kineticEnergy > 2 * initialEnergy)
+        throw RunError(where + ": kinetic energy " + std::to_string(d.kineticEnergy) +
+                       " grew to more than twice its initial " + std::to_string(initialEnergy) +
                        hint);
 }
 
@@ -137,7 +143,7 @@ int main(int argc, char* argv[]) {
             const bool writeNow = run.clock().advance(dt) || stopping;
             if (writeNow || step % settings.diagnosticsInterval == 0) {
                 sampleDiagnostics(s, vcase, run.clock().time(), diagnostics, d);
-                checkHealthy(d, initialEnergy, step);
+                checkHealthy(d, initialEnergy, step, run.clock().time());
             }
             if (writeNow) {
                 diagnostics.flush();

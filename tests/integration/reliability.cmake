@@ -5,6 +5,8 @@ if(TARGET pic3d AND TARGET lbm3d AND TARGET vortex3d AND TARGET setFields
   fieldkit_integration_test(bad_input_rejected_with_one_line reliability/bad_input.sh TIMEOUT 120)
   fieldkit_integration_test(write_failures_keep_earlier_times reliability/write_failures.sh
                             TIMEOUT 300)
+  fieldkit_integration_test(blowups_stop_and_keep_last_good_time reliability/blowups.sh
+                            TIMEOUT 300)
   fieldkit_integration_test(lbm3d_signals_and_kills reliability/signals_and_kills.sh TIMEOUT 300
                             ARGS lbm3d)
   fieldkit_integration_test(vortex3d_signals_and_kills reliability/signals_and_kills.sh

@@ -1,15 +1,12 @@
 #!/usr/bin/python3
-"""Unwritable output and blow-ups: a clear one-line error, no partial time directory, earlier
-times intact.
+"""Unwritable output: a clear one-line error, no partial time directory, earlier times intact.
 
 - Injected write failure (FIELDKIT_FAIL_WRITE=k: the k-th write fails with ENOSPC), k = 1..12,
   for each solver: exit 1, one stderr line with "No space left on device", 0/ byte-identical,
   no hidden temporary left as a time, every time directory present complete and readable.
 - A tiny tmpfs (64 KiB) as the case directory, and a read-only bind mount: the same, or SKIP
   with the reason when mounting is not permitted.
-- Blow-ups: lbm3d with tau = 0.5001 and a lid at lattice Mach 0.25, pic3d under a strong body
-  force: exit 1, one line naming the step and the likely cause (tau/Mach, time step), and the
-  last written time directory holds finite fields.
+(Blow-ups, which also keep earlier times, are blowups.py.)
 
 Environment: FIELDKIT_BIN, FIELDKIT_SCRATCH."""
 import hashlib
@@ -127,28 +124,6 @@ def main():
         finally:
             subprocess.run(["umount", mount])
 
-    # Blow-ups.
-    case = fresh("lbm3d", "blowup_lbm3d", base_dirs)
-    open(f"{case}/system/lbm3dDict", "w").write("collision = bgk\ndiagnosticsInterval = 10\n"
-                                                 "tau = 0.5001\n")
-    open(f"{case}/constant/physicalProperties", "w").write("nu = 1e-6\nrho = 1\n")
-    text = open(f"{case}/system/meshDict").read()
-    open(f"{case}/system/meshDict", "w").write(re.sub(r"velocity = .*", "velocity = 0.035 0 0", text))
-    zero = digest(f"{case}/0")
-    rc, lines = run(case, "lbm3d", ["--controlDict.endTime=1000", "--controlDict.writeInterval=20"])
-    expect_clean_failure("lbm3d blow-up (tau 0.5001, Mach 0.25)", case, rc, lines,
-                         r"step \d+.*(tau|Mach)", zero)
-    kept = times(case)[-1]
-    with h5py.File(f"{case}/{kept}/fields.h5", "r") as f:
-        if not f["rho"][()].min() > 0:  # a blown-up state must not be kept as the last good time
-            print(f"FAIL lbm3d blow-up: kept time {kept} has a non-positive density")
-            failures.append("lbm3d blow-up kept a bad time")
-    case = fresh("pic3d", "blowup_pic3d", base_dirs)
-    open(f"{case}/constant/physicalProperties", "a").write("g = 3 0 0\n")
-    zero = digest(f"{case}/0")
-    rc, lines = run(case, "pic3d", ["--controlDict.endTime=5", "--controlDict.writeInterval=0.2"])
-    expect_clean_failure("pic3d runaway energy (g = 3)", case, rc, lines,
-                         r"step \d+.*(energy|non-finite).*time step", zero)
     print(f"{len(failures)} failures")
     sys.exit(1 if failures else 0)
 

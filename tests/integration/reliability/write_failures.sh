@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Injected ENOSPC at the k-th write, a full tmpfs, a read-only mount, and blow-ups: one clear
+# Injected ENOSPC at the k-th write, a full tmpfs and a read-only mount: one clear
 # line, no partial time directory, earlier times intact (write_failures.py).
 set -euo pipefail
 rm -rf "$FIELDKIT_SCRATCH" && mkdir -p "$FIELDKIT_SCRATCH"
