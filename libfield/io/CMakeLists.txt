@@ -12,3 +12,6 @@ target_sources(field PRIVATE
   TimeDirectoryWriter.cpp
   TimeName.cpp
   WriteFault.cpp)
+# Collective (MPI-IO) writers of the same files, for runs on several ranks (issue 8).
+target_sources(field PRIVATE ParallelFieldFile.cpp ParallelHdf5.cpp ParallelParticleFile.cpp
+                             ParallelTimeDirectory.cpp)

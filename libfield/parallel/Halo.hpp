@@ -1,0 +1,57 @@
+#pragma once
+// Ghost cells of a slab-decomposed Field: the parallel counterpart of fillPeriodicGhosts.
+// Ghosts across periodic x and y faces are copied within the rank; ghost z-planes come from the
+// rank that owns them (the neighbour slab, or across the periodic z faces), whatever the ghost
+// width and slab thickness. Ghosts across non-periodic faces are left to the boundary
+// conditions, as in the serial call, so the result is the serial one bit for bit.
+#include <cstddef>
+#include <cstdint>
+
+#include "core/Field.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/SlabDecomposition.hpp"
+
+namespace fieldkit::parallel {
+
+namespace detail {
+// The byte-level exchange behind fillGhosts: `base` is the field's buffer, planes of
+// `planeElements` elements per component, components `componentStride` elements apart.
+struct GhostLayout {
+    std::byte* base;
+    std::size_t elementSize;
+    Box interior, allocated;
+    int components;
+    std::int64_t componentStride;
+};
+void exchangeGhostPlanes(const GhostLayout& layout, const Grid& grid,
+                         const SlabDecomposition& slabs, const Communicator& comm);
+} // namespace detail
+
+template <class T>
+void fillGhosts(Field<T>& f, const SlabDecomposition& slabs, const Communicator& comm) {
+    if (f.ghosts() == 0) return;
+    const Grid& g = f.grid();
+    const Box in = f.interior();
+    const Box all = f.allocated();
+    auto v = f.view();
+    // x then y within the owned planes, so the z-planes sent below carry their edges.
+    for (int a = 0; a < 2; ++a) {
+        if (!g.periodic(a)) continue;
+        const int n = g.cells(a);
+        for (int c = 0; c < f.components(); ++c)
+            for (int k = in.lo[2]; k <= in.hi[2]; ++k)
+                for (int j = all.lo[1]; j <= all.hi[1]; ++j)
+                    for (int i = all.lo[0]; i <= all.hi[0]; ++i) {
+                        Index3 idx{i, j, k};
+                        if (idx[a] >= in.lo[a] && idx[a] <= in.hi[a]) continue;
+                        Index3 src = idx;
+                        src[a] = ((idx[a] % n) + n) % n;
+                        v(i, j, k, c) = v(src[0], src[1], src[2], c);
+                    }
+    }
+    detail::exchangeGhostPlanes({reinterpret_cast<std::byte*>(f.data()), sizeof(T), in, all,
+                                 f.components(), f.componentSize()},
+                                g, slabs, comm);
+}
+
+} // namespace fieldkit::parallel

@@ -1,0 +1,355 @@
+#include "spectral/DistributedSpectral.hpp"
+
+#include <fftw3-mpi.h>
+#include <omp.h>
+
+#include <array>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/Error.hpp"
+#include "spectral/Fftw.hpp"
+#include "spectral/SpectralState.hpp" // timesI
+#include "spectral/Wavenumbers.hpp"
+#include "spectral/Wisdom.hpp"
+
+namespace fieldkit {
+
+namespace detail {
+
+struct DistributedState {
+    Index3 n{1, 1, 1};
+    int nxc = 1;             // nx/2 + 1
+    int planes = 0, z0 = 0;  // this rank's z-planes
+    std::int64_t buffer = 0; // complex values per spectrum, scratch included
+    double scale = 1.0;      // 1/N
+    Box slab;
+    std::array<AxisWavenumbers, 3> axes;
+    fftw::Buffer<double> real; // (planes, ny, 2 nxc), FFTW-MPI's padded in-place layout
+    std::array<fftw::Buffer<Complex>, 3> spec;
+    fftw::Buffer<Complex> pressureSpec;       // allocated by the first pressure projection
+    std::array<std::vector<double>, 3> decay; // per-axis viscous factors, refilled per call
+    fftw::Plan r2c, c2r;
+
+    const double* k(int axis, Derivative d) const {
+        return d == Derivative::spectral ? axes[axis].exact.data() : axes[axis].modified.data();
+    }
+    const double* keep(int axis) const { return axes[axis].keep.data(); }
+
+    void check(const Field<double>& f, int components, const char* what) const {
+        if (f.components() != components || !(f.interior() == slab) || f.grid().cells() != n)
+            throw std::invalid_argument(std::string("DistributedSpectral: ") + what + " is not a " +
+                                        std::to_string(components) +
+                                        "-component field on this rank's slab");
+    }
+
+    void forward(const Field<double>& f, int c, Complex* out) {
+        const auto v = f.view();
+        const std::int64_t row = 2 * std::int64_t(nxc);
+        for (int k = 0; k < planes; ++k)
+            for (int j = 0; j < n[1]; ++j) {
+                double* dst = real.get() + (std::int64_t(k) * n[1] + j) * row;
+                for (int i = 0; i < n[0]; ++i) dst[i] = v(i, j, z0 + k, c);
+            }
+        fftw_mpi_execute_dft_r2c(r2c.get(), real.get(), fftw::raw(out));
+    }
+
+    void inverse(Complex* in, Field<double>& f, int c) {
+        fftw_mpi_execute_dft_c2r(c2r.get(), fftw::raw(in), real.get());
+        auto v = f.view();
+        const std::int64_t row = 2 * std::int64_t(nxc);
+        for (int k = 0; k < planes; ++k)
+            for (int j = 0; j < n[1]; ++j) {
+                const double* src = real.get() + (std::int64_t(k) * n[1] + j) * row;
+                for (int i = 0; i < n[0]; ++i) v(i, j, z0 + k, c) = src[i];
+            }
+    }
+
+    // f(m, i, j, k) for every local mode, k the global z index.
+    template <class F>
+    void forEachMode(F&& f) const {
+        const int ny = n[1];
+        const std::int64_t rows = std::int64_t(planes) * ny;
+        const int nx = nxc;
+        const int first = z0;
+#pragma omp parallel for schedule(static)
+        for (std::int64_t r = 0; r < rows; ++r) {
+            const int k = first + int(r / ny);
+            const int j = int(r % ny);
+            const std::int64_t base = r * nx;
+            for (int i = 0; i < nx; ++i) f(base + i, i, j, k);
+        }
+    }
+};
+
+} // namespace detail
+
+namespace {
+
+using detail::Complex;
+using detail::timesI;
+
+// Runs `action` on rank 0 and rethrows its InputError or RunError on every rank.
+template <class Action>
+void onRootThenShare(const parallel::Communicator& comm, Action&& action) {
+    std::string error = "";
+    std::string kind = "";
+    if (comm.isRoot()) try {
+            action();
+        } catch (const InputError& e) {
+            error = e.what();
+            kind = "input";
+        } catch (const std::exception& e) {
+            error = e.what();
+            kind = "run";
+        }
+    comm.broadcast(kind);
+    comm.broadcast(error);
+    if (kind == "input") throw InputError(error);
+    if (kind == "run") throw RunError(error);
+}
+
+} // namespace
+
+DistributedSpectral::DistributedSpectral(const parallel::SlabDecomposition& slabs,
+                                         const parallel::Communicator& comm, FftPlanner planner,
+                                         std::filesystem::path wisdomFile)
+    : slabs_(slabs), comm_(comm) {
+    const Grid& grid = slabs.localGrid();
+    if (!grid.fullyPeriodic())
+        throw std::invalid_argument("DistributedSpectral: the grid must be periodic on every axis");
+    if (!comm.isParallel()) {
+        serial_ = std::make_unique<Spectral>(grid, planner, wisdomFile);
+        return;
+    }
+    state_ = std::make_unique<detail::DistributedState>();
+    auto& s = *state_;
+    s.n = grid.cells();
+    s.nxc = s.n[0] / 2 + 1;
+    s.slab = grid.local();
+    s.scale = 1.0 / double(grid.cellCount());
+    ptrdiff_t planes = 0, z0 = 0;
+    const ptrdiff_t alloc =
+        fftw_mpi_local_size_3d(s.n[2], s.n[1], s.nxc, comm.comm(), &planes, &z0);
+    if (int(planes) != slabs.planes(comm.rank()) || int(z0) != slabs.z0(comm.rank()))
+        throw std::logic_error("DistributedSpectral: the slabs are not FFTW-MPI's layout");
+    s.planes = int(planes);
+    s.z0 = int(z0);
+    s.buffer = std::int64_t(alloc);
+    s.axes = {axisWavenumbers(s.n[0], grid.length()[0], s.nxc),
+              axisWavenumbers(s.n[1], grid.length()[1], s.n[1]),
+              axisWavenumbers(s.n[2], grid.length()[2], s.n[2])};
+    for (int a = 0; a < 3; ++a) s.decay[a].resize(s.axes[a].exact.size());
+    s.real = fftw::allocateReal(2 * std::size_t(alloc));
+    for (auto& b : s.spec) b = fftw::allocateComplex(std::size_t(alloc));
+
+    const unsigned rigour = planner == FftPlanner::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+    auto lock = fftw::plannerLock();
+    std::optional<std::string> wisdom;
+    onRootThenShare(comm, [&] {
+        if (!wisdomFile.empty()) wisdom = fftw::importWisdomFile(wisdomFile);
+    });
+    fftw_mpi_broadcast_wisdom(comm.comm()); // every rank plans from rank 0's wisdom
+    fftw_plan_with_nthreads(omp_get_max_threads());
+    s.r2c.reset(fftw_mpi_plan_dft_r2c_3d(s.n[2], s.n[1], s.n[0], s.real.get(),
+                                         fftw::raw(s.spec[0].get()), comm.comm(), rigour));
+    s.c2r.reset(fftw_mpi_plan_dft_c2r_3d(s.n[2], s.n[1], s.n[0], fftw::raw(s.spec[0].get()),
+                                         s.real.get(), comm.comm(), rigour));
+    if (!comm.allTrue(s.r2c && s.c2r))
+        throw RunError("DistributedSpectral: FFTW-MPI could not plan the transforms");
+    fftw_mpi_gather_wisdom(comm.comm());
+    onRootThenShare(comm, [&] {
+        if (!wisdomFile.empty()) fftw::exportWisdomFile(wisdomFile, wisdom);
+    });
+}
+
+DistributedSpectral::~DistributedSpectral() = default; // plans are destroyed under the lock
+
+std::int64_t DistributedSpectral::modeBufferSize() const {
+    if (!state_) throw std::logic_error("DistributedSpectral::modeBufferSize needs a parallel run");
+    return state_->buffer;
+}
+
+void DistributedSpectral::forward(const Field<double>& f, int c, std::complex<double>* modes) {
+    if (!state_) throw std::logic_error("DistributedSpectral::forward needs a parallel run");
+    state_->check(f, f.components(), "f");
+    state_->forward(f, c, modes);
+}
+
+void DistributedSpectral::inverse(std::complex<double>* modes, Field<double>& f, int c) {
+    if (!state_) throw std::logic_error("DistributedSpectral::inverse needs a parallel run");
+    state_->check(f, f.components(), "f");
+    state_->inverse(modes, f, c);
+}
+
+namespace {
+
+// Projects the three spectra in place (as Projection.cpp); pressure(m, g, w) receives
+// g = (k·û)/|k|² of the pre-projection û and the mode's weight w.
+template <class PressureSink>
+void projectModes(detail::DistributedState& s, Derivative d, PressureSink&& pressure) {
+    Complex *ux = s.spec[0].get(), *uy = s.spec[1].get(), *uz = s.spec[2].get();
+    const double *kx = s.k(0, d), *ky = s.k(1, d), *kz = s.k(2, d);
+    const double *qx = s.keep(0), *qy = s.keep(1), *qz = s.keep(2);
+    const double scale = s.scale;
+    s.forEachMode([&](std::int64_t m, int i, int j, int k) {
+        const double a = kx[i], b = ky[j], c = kz[k];
+        const double k2 = a * a + b * b + c * c;
+        const double inv = k2 > 0.0 ? 1.0 / k2 : 0.0; // k = 0 keeps the mean
+        const double w = scale * qx[i] * qy[j] * qz[k];
+        const Complex g = (a * ux[m] + b * uy[m] + c * uz[m]) * inv;
+        pressure(m, g, w);
+        ux[m] = w * (ux[m] - a * g);
+        uy[m] = w * (uy[m] - b * g);
+        uz[m] = w * (uz[m] - c * g);
+    });
+}
+
+} // namespace
+
+void DistributedSpectral::project(VectorField& u, Derivative d) {
+    if (serial_) return serial_->project(u, d);
+    auto& s = *state_;
+    s.check(u, 3, "u");
+    for (int c = 0; c < 3; ++c) s.forward(u, c, s.spec[c].get());
+    projectModes(s, d, [](std::int64_t, Complex, double) {});
+    for (int c = 0; c < 3; ++c) s.inverse(s.spec[c].get(), u, c);
+}
+
+void DistributedSpectral::project(VectorField& u, ScalarField& pressure, double rho, double dt,
+                                  Derivative d) {
+    if (serial_) return serial_->project(u, pressure, rho, dt, d);
+    auto& s = *state_;
+    s.check(u, 3, "u");
+    s.check(pressure, 1, "pressure");
+    if (!s.pressureSpec) s.pressureSpec = fftw::allocateComplex(std::size_t(s.buffer));
+    Complex* p = s.pressureSpec.get();
+    for (int c = 0; c < 3; ++c) s.forward(u, c, s.spec[c].get());
+    const double factor = -rho / dt; // p̂ = −i ρ (k·û)/(Δt |k|²)
+    projectModes(s, d, [&](std::int64_t m, Complex g, double w) { p[m] = timesI(factor * w, g); });
+    for (int c = 0; c < 3; ++c) s.inverse(s.spec[c].get(), u, c);
+    s.inverse(p, pressure, 0);
+}
+
+void DistributedSpectral::gradient(const ScalarField& phi, VectorField& grad, Derivative d) {
+    if (serial_) return serial_->gradient(phi, grad, d);
+    auto& s = *state_;
+    s.check(phi, 1, "phi");
+    s.check(grad, 3, "grad");
+    Complex *gx = s.spec[0].get(), *gy = s.spec[1].get(), *gz = s.spec[2].get();
+    s.forward(phi, 0, gx);
+    const double *kx = s.k(0, d), *ky = s.k(1, d), *kz = s.k(2, d);
+    const double *qx = s.keep(0), *qy = s.keep(1), *qz = s.keep(2);
+    const double scale = s.scale;
+    s.forEachMode([&](std::int64_t m, int i, int j, int k) {
+        const Complex f = (scale * qx[i] * qy[j] * qz[k]) * gx[m];
+        gx[m] = timesI(kx[i], f);
+        gy[m] = timesI(ky[j], f);
+        gz[m] = timesI(kz[k], f);
+    });
+    for (int c = 0; c < 3; ++c) s.inverse(s.spec[c].get(), grad, c);
+}
+
+void DistributedSpectral::divergence(const VectorField& u, ScalarField& div, Derivative d) {
+    if (serial_) return serial_->divergence(u, div, d);
+    auto& s = *state_;
+    s.check(u, 3, "u");
+    s.check(div, 1, "div");
+    for (int c = 0; c < 3; ++c) s.forward(u, c, s.spec[c].get());
+    Complex *ux = s.spec[0].get(), *uy = s.spec[1].get(), *uz = s.spec[2].get();
+    const double *kx = s.k(0, d), *ky = s.k(1, d), *kz = s.k(2, d);
+    const double *qx = s.keep(0), *qy = s.keep(1), *qz = s.keep(2);
+    const double scale = s.scale;
+    s.forEachMode([&](std::int64_t m, int i, int j, int k) {
+        const double w = scale * qx[i] * qy[j] * qz[k];
+        ux[m] = timesI(w, kx[i] * ux[m] + ky[j] * uy[m] + kz[k] * uz[m]);
+    });
+    s.inverse(ux, div, 0);
+}
+
+void DistributedSpectral::diffuse(Field<double>& f, double nu, double dt) {
+    if (serial_) return serial_->diffuse(f, nu, dt);
+    auto& s = *state_;
+    s.check(f, f.components() == 1 ? 1 : 3, "the diffused field");
+    // exp(−ν Δt |k|²) per axis, so the mode loop has no exp; Nyquist damped, not zeroed.
+    for (int a = 0; a < 3; ++a) {
+        const auto& k = s.axes[a].exact;
+        for (std::size_t i = 0; i < k.size(); ++i) s.decay[a][i] = std::exp(-nu * dt * k[i] * k[i]);
+    }
+    const double scale = s.scale;
+    const double *ex = s.decay[0].data(), *ey = s.decay[1].data(), *ez = s.decay[2].data();
+    Complex* spec = s.spec[0].get();
+    for (int c = 0; c < f.components(); ++c) {
+        s.forward(f, c, spec);
+        s.forEachMode(
+            [&](std::int64_t m, int i, int j, int k) { spec[m] *= scale * ex[i] * ey[j] * ez[k]; });
+        s.inverse(spec, f, c);
+    }
+}
+
+void DistributedSpectral::solvePoisson(const ScalarField& rhs, ScalarField& phi, Derivative d) {
+    if (serial_) return serial_->solvePoisson(rhs, phi, d);
+    auto& s = *state_;
+    s.check(rhs, 1, "rhs");
+    s.check(phi, 1, "phi");
+    Complex* f = s.spec[0].get();
+    s.forward(rhs, 0, f);
+    const double *kx = s.k(0, d), *ky = s.k(1, d), *kz = s.k(2, d);
+    const double *qx = s.keep(0), *qy = s.keep(1), *qz = s.keep(2);
+    const double scale = s.scale;
+    s.forEachMode([&](std::int64_t m, int i, int j, int k) {
+        const double k2 = kx[i] * kx[i] + ky[j] * ky[j] + kz[k] * kz[k];
+        const double w = k2 > 0.0 ? -scale * qx[i] * qy[j] * qz[k] / k2 : 0.0;
+        f[m] *= w;
+    });
+    s.inverse(f, phi, 0);
+}
+
+void DistributedSpectral::curl(const VectorField& u, VectorField& omega, Derivative d) {
+    if (serial_) return serial_->curl(u, omega, d);
+    auto& s = *state_;
+    s.check(u, 3, "u");
+    s.check(omega, 3, "omega");
+    for (int c = 0; c < 3; ++c) s.forward(u, c, s.spec[c].get());
+    Complex *ux = s.spec[0].get(), *uy = s.spec[1].get(), *uz = s.spec[2].get();
+    const double *kx = s.k(0, d), *ky = s.k(1, d), *kz = s.k(2, d);
+    const double *qx = s.keep(0), *qy = s.keep(1), *qz = s.keep(2);
+    const double scale = s.scale;
+    s.forEachMode([&](std::int64_t m, int i, int j, int k) {
+        const double w = scale * qx[i] * qy[j] * qz[k];
+        const double a = kx[i], b = ky[j], c = kz[k];
+        const Complex x = ux[m], y = uy[m], z = uz[m];
+        ux[m] = timesI(w, b * z - c * y);
+        uy[m] = timesI(w, c * x - a * z);
+        uz[m] = timesI(w, a * y - b * x);
+    });
+    for (int c = 0; c < 3; ++c) s.inverse(s.spec[c].get(), omega, c);
+}
+
+void DistributedSpectral::velocityFromVorticity(const VectorField& omega, VectorField& u) {
+    if (serial_) return serial_->velocityFromVorticity(omega, u);
+    auto& s = *state_;
+    s.check(omega, 3, "omega");
+    s.check(u, 3, "u");
+    for (int c = 0; c < 3; ++c) s.forward(omega, c, s.spec[c].get());
+    Complex *wx = s.spec[0].get(), *wy = s.spec[1].get(), *wz = s.spec[2].get();
+    const Derivative d = Derivative::spectral;
+    const double *kx = s.k(0, d), *ky = s.k(1, d), *kz = s.k(2, d);
+    const double *qx = s.keep(0), *qy = s.keep(1), *qz = s.keep(2);
+    const double scale = s.scale;
+    s.forEachMode([&](std::int64_t m, int i, int j, int k) {
+        const double a = kx[i], b = ky[j], c = kz[k];
+        const double k2 = a * a + b * b + c * c;
+        const double w = k2 > 0.0 ? scale * qx[i] * qy[j] * qz[k] / k2 : 0.0; // ψ̂ = ω̂/|k|²
+        const Complex x = wx[m], y = wy[m], z = wz[m];
+        wx[m] = timesI(w, b * z - c * y);
+        wy[m] = timesI(w, c * x - a * z);
+        wz[m] = timesI(w, a * y - b * x);
+    });
+    for (int c = 0; c < 3; ++c) s.inverse(s.spec[c].get(), u, c);
+}
+
+} // namespace fieldkit
