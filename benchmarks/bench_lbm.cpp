@@ -1,9 +1,12 @@
 // Lattice Boltzmann throughput (MLUPS, million lattice-cell updates per second) of the
 // lid-driven cube, D3Q19 TRT, at 64³, 100³ and 128³ in FP64 and FP32 storage on 1 and 2
-// threads, beside the measured copy bandwidth and the ceiling it implies: a cell update moves
-// 2 Q values (read and write), 304 B in FP64 and 152 B in FP32.
+// threads, two-lattice and in-place (AA) streaming, beside the measured copy bandwidth and the
+// ceiling it implies: a cell update moves 2 Q values (read and write), 304 B in FP64 and 152 B
+// in FP32. (The two-lattice kernel also reads each destination line before writing it, the
+// write-allocate, so it moves about 3 Q values; the in-place one writes the lines it read.)
 //   build-lbm/bin/benchmarks/bench_lbm --benchmark_counters_tabular=true
-// Arguments of each case: cells per axis, precision (0 FP64, 1 FP32), threads.
+// Arguments of each case: cells per axis, precision (0 FP64, 1 FP32), threads, streaming
+// (0 two lattices, 1 in place).
 // On a shared machine the wall-clock rates fall with the load; the *_cpu counters divide by the
 // process CPU time instead (times the threads): what the run would give with its cores to
 // itself, a lower bound since OpenMP's spinning at barriers counts as CPU time.
@@ -21,7 +24,7 @@ using namespace fieldkit::lbm;
 
 namespace {
 
-std::unique_ptr<LatticeBoltzmann> lidDrivenCube(int n, Precision precision) {
+std::unique_ptr<LatticeBoltzmann> lidDrivenCube(int n, Precision precision, Streaming streaming) {
     LatticeFaces faces{};
     std::array<FaceCondition, 6> fc{};
     for (int f = 0; f < 6; ++f) {
@@ -35,6 +38,7 @@ std::unique_ptr<LatticeBoltzmann> lidDrivenCube(int n, Precision precision) {
     s.collision = CollisionModel::trt;
     s.relaxation = Relaxation::fromTau(0.56, 3.0 / 16.0);
     s.precision = precision;
+    s.streaming = streaming;
     auto lbm = LatticeBoltzmann::create(g, faces, nullptr, s);
     lbm->initialiseEquilibrium(nullptr, makeVectorField(g));
     return lbm;
@@ -44,9 +48,10 @@ void lidDrivenCubeThroughput(benchmark::State& state) {
     const int n = int(state.range(0));
     const Precision precision = state.range(1) == 0 ? Precision::float64 : Precision::float32;
     const int threads = int(state.range(2));
+    const Streaming streaming = state.range(3) == 0 ? Streaming::twoLattice : Streaming::inPlace;
     omp_set_num_threads(threads);
-    auto lbm = lidDrivenCube(n, precision);
-    for (int s = 0; s < 3; ++s) lbm->step(); // first touch and warm caches
+    auto lbm = lidDrivenCube(n, precision, streaming);
+    for (int s = 0; s < 4; ++s) lbm->step(); // first touch and warm caches (even and odd steps)
     const std::clock_t cpu0 = std::clock();
     for (auto _ : state) lbm->step();
     const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
@@ -55,6 +60,7 @@ void lidDrivenCubeThroughput(benchmark::State& state) {
         benchmark::Counter(cells * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
     state.counters["MLUPS_cpu"] = cells * double(state.iterations()) * threads / cpu * 1e-6;
     state.counters["bytesPerUpdate"] = precision == Precision::float64 ? 304 : 152;
+    state.counters["populationMiB"] = double(lbm->populationBytes()) / (1 << 20);
 }
 
 // The copy bandwidth (read + write bytes per second) of a 256 MiB array on the same threads.
@@ -85,7 +91,7 @@ void copyBandwidth(benchmark::State& state) {
 
 BENCHMARK(copyBandwidth)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(lidDrivenCubeThroughput)
-    ->ArgsProduct({{64, 100, 128}, {0, 1}, {1, 2}})
+    ->ArgsProduct({{64, 100, 128}, {0, 1}, {1, 2}, {0, 1}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

@@ -17,7 +17,8 @@ DictionarySchema lbm3dDictSchema() {
         greaterThan(0.5));
     s.choice("precision", {"double", "float"}, "double", "storage precision of the populations");
     s.choice("streaming", {"twoLattice", "inPlace"}, "twoLattice",
-             "population storage: two buffers, or one (in place, half the memory)");
+             "population storage: two buffers, or one (in place, the AA pattern: half the memory, "
+             "the same results bit for bit)");
     s.optional<int>("diagnosticsInterval", 100,
                     "steps between rows of postProcessing/diagnostics.csv and forces.csv",
                     atLeast(1));

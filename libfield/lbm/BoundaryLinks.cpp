@@ -16,7 +16,9 @@ bool moving(BoundaryKind k) { return k == BoundaryKind::movingWall || k == Bound
 } // namespace
 
 BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
-                                 const LatticeFaces& faces, const Field<std::uint8_t>* solid) {
+                                 const LatticeFaces& faces, const Field<std::uint8_t>* solid,
+                                 LinkStep step) {
+    const bool local = step == LinkStep::afterLocal;
     BoundaryLinks links;
     const Index3 n = layout.cells;
     for (int k = 0; k < n[2]; ++k)
@@ -38,8 +40,12 @@ BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layou
                 for (int q = 1; q < lattice.Q; ++q) {
                     const auto& c = lattice.c[q];
                     const Index3 t{i + c[0], j + c[1], k + c[2]};
-                    const std::int64_t from = q * layout.stride + node + layout.shift(c);
-                    const std::int64_t to = opposite(q) * layout.stride + node;
+                    // After a push f_q*(x_b) is in the slot (x_b + c_q, q) and f_q̄(x_b, t + 1)
+                    // is read from (x_b, q̄); after a local (AA even) sweep f_q*(x_b) is in
+                    // (x_b, q̄) and the odd sweep reads f_q̄(x_b, t + 1) from (x_b + c_q, q).
+                    const std::int64_t ghost = q * layout.stride + node + layout.shift(c);
+                    const std::int64_t own = opposite(q) * layout.stride + node;
+                    const std::int64_t from = local ? own : ghost, to = local ? ghost : own;
                     // The faces this link leaves through, and what they make of it.
                     bool wall = false, outlet = true, periodicOnly = false;
                     const LatticeFace* mover = nullptr;
@@ -79,9 +85,14 @@ BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layou
                     } else if (isSolid(solid, image[0], image[1], image[2])) {
                         links.solids.push_back({from, to, q});
                     } else if (periodicOnly) {
-                        const std::int64_t wrapped =
-                            q * layout.stride + layout.node(image[0], image[1], image[2]);
-                        links.copies.push_back({from, wrapped, 0.0});
+                        // The image y reads f_q(y, t + 1) = f_q*(x_b) from (y, q) after a push,
+                        // from (y − c_q, q̄), a ghost, after a local sweep.
+                        const std::int64_t y = layout.node(image[0], image[1], image[2]);
+                        if (local)
+                            links.copies.push_back(
+                                {own, opposite(q) * layout.stride + y - layout.shift(c), 0.0});
+                        else
+                            links.copies.push_back({ghost, q * layout.stride + y, 0.0});
                     }
                 }
             }

@@ -15,7 +15,8 @@
 // are outlets. So every link through a moving lid carries the lid's velocity and the tangential
 // lid keeps the mass to round-off. A link that crosses only periodic faces and ends on a solid
 // node is a solid link. Every fixup reads a slot the kernel wrote and writes one it did not, so
-// the passes are order-independent.
+// the passes are order-independent. In-place (AA) streaming uses these links after its odd
+// (push-like) sweep and the LinkStep::afterLocal variant below after its even sweep.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -45,7 +46,8 @@ struct SolidLink {
     std::int64_t from, to;
     int q;
 };
-// Anti-bounce-back: dst[to] = −dst[from] + 2 w_q ρ_w (1 + 4.5 (c_q·u)² − 1.5 u·u).
+// Anti-bounce-back: dst[to] = −dst[from] + 2 w_q ρ_w (1 + 4.5 (c_q·u)² − 1.5 u·u), u that of
+// node before the collision.
 struct PressureLink {
     std::int64_t from, to, node;
     int q;
@@ -59,8 +61,16 @@ struct BoundaryLinks {
     std::vector<RowSpan> spans; // the fluid nodes, row by row
 };
 
+// Which sweep the links follow: a push (two-lattice step, AA odd step), after which the kernel's
+// values for boundary links sit in ghost and solid slots as described above; or a local sweep
+// (AA even step), after which f_q*(x_b) sits in x_b's own slot q̄ and the links fill the ghost
+// and solid slots (x_b + c_q, q) that the next (odd) sweep reads f_q̄(x_b) from. The same
+// conditions, with from and to exchanged (periodic links: copied to the ghost beside the image).
+enum class LinkStep { afterPush, afterLocal };
+
 // solid: 1 where a node is an obstacle (nullptr: none).
 BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
-                                 const LatticeFaces& faces, const Field<std::uint8_t>* solid);
+                                 const LatticeFaces& faces, const Field<std::uint8_t>* solid,
+                                 LinkStep step = LinkStep::afterPush);
 
 } // namespace fieldkit::lbm

@@ -39,6 +39,7 @@ struct AlignedBuffer {
     };
     std::unique_ptr<T[], Free> data;
     explicit AlignedBuffer(std::int64_t n) {
+        if (n == 0) return;
         const std::size_t bytes = (sizeof(T) * std::size_t(n) + 63) / 64 * 64;
         data.reset(static_cast<T*>(std::aligned_alloc(64, bytes)));
         if (!data) throw std::bad_alloc();
@@ -53,8 +54,12 @@ public:
                        const Field<std::uint8_t>* solid, const LbmSettings& settings)
         : grid_(grid), settings_(settings), layout_(grid.cells(), sizeof(T)),
           links_(buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid)),
-          a_(layout_.size(L::Q)), b_(layout_.size(L::Q)), solid_(grid, 1) {
+          a_(layout_.size(L::Q)), b_(inPlace() ? 0 : layout_.size(L::Q)), solid_(grid, 1) {
+        if (inPlace())
+            localLinks_ =
+                buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid, LinkStep::afterLocal);
         if (solid) std::copy(solid->data(), solid->data() + solid->size(), solid_.data());
+        updateOffsets();
         forced_ = settings.g[0] != 0 || settings.g[1] != 0 || settings.g[2] != 0;
         if (settings.collision == CollisionModel::none) forced_ = false;
     }
@@ -63,6 +68,9 @@ public:
     const LbmSettings& settings() const override { return settings_; }
     const BoundaryLinks& links() const override { return links_; }
     bool isFluid(int i, int j, int k) const override { return solid_(i, j, k) == 0; }
+    std::int64_t populationBytes() const override {
+        return (inPlace() ? 1 : 2) * layout_.size(L::Q) * std::int64_t(sizeof(T));
+    }
 
     void initialiseEquilibrium(const ScalarField* rho, const VectorField& u) override {
         T* f = current();
@@ -73,24 +81,29 @@ public:
                                  fluid ? u(i, j, k, 2) : 0.0};
             const double usq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
             const std::int64_t n = layout_.node(i, j, k);
-            for (int q = 0; q < L::Q; ++q)
-                f[q * layout_.stride + n] = T(equilibrium<L>(q, r, v, usq));
+            for (int q = 0; q < L::Q; ++q) f[offset_[q] + n] = T(equilibrium<L>(q, r, v, usq));
         });
     }
 
     void step() override {
         T* src = current();
-        T* dst = other();
-        switch (settings_.collision) {
-        case CollisionModel::bgk: sweep<CollisionModel::bgk>(src, dst); break;
-        case CollisionModel::trt: sweep<CollisionModel::trt>(src, dst); break;
-        case CollisionModel::regularized: sweep<CollisionModel::regularized>(src, dst); break;
-        case CollisionModel::none: sweep<CollisionModel::none>(src, dst); break;
+        if (!links_.outlets.empty())
+            outletVelocities<L>(src, offset_, links_.outlets, gUsed(), outletVelocity_);
+        if (!inPlace()) {
+            T* dst = other();
+            sweep<Sweep::push>(src, dst);
+            applyLinks(dst, links_);
+            currentIsA_ = !currentIsA_;
+        } else if (evenNext_) {
+            sweep<Sweep::aaEven>(src, src);
+            applyLinks(src, localLinks_);
+            evenNext_ = false;
+        } else {
+            sweep<Sweep::aaOdd>(src, src);
+            applyLinks(src, links_);
+            evenNext_ = true;
         }
-        applyCopyLinks(dst, links_.copies);
-        force_ = applySolidLinks<L>(dst, links_.solids);
-        applyOutletLinks<L>(src, dst, layout_, links_.outlets, gUsed());
-        currentIsA_ = !currentIsA_;
+        updateOffsets();
     }
 
     Vec3 obstacleForce() const override { return force_; }
@@ -109,7 +122,7 @@ public:
             }
             double fl[L::Q];
             const std::int64_t n = layout_.node(i, j, k);
-            for (int q = 0; q < L::Q; ++q) fl[q] = double(f[q * layout_.stride + n]);
+            for (int q = 0; q < L::Q; ++q) fl[q] = double(f[offset_[q] + n]);
             const NodeMoments m = nodeMoments<L>(fl, g);
             rho(i, j, k) = m.rho;
             for (int a = 0; a < 3; ++a) u(i, j, k, a) = m.u[a];
@@ -138,7 +151,7 @@ public:
             if (!isFluid(i, j, k)) return 0.0;
             const std::int64_t n = layout_.node(i, j, k);
             double s = 0;
-            for (int q = 0; q < L::Q; ++q) s += double(f[q * layout_.stride + n]);
+            for (int q = 0; q < L::Q; ++q) s += double(f[offset_[q] + n]);
             return s;
         });
     }
@@ -152,7 +165,7 @@ public:
             Vec3 s = Vec3::Zero();
             double r = 0;
             for (int q = 0; q < L::Q; ++q) {
-                const double v = double(f[q * layout_.stride + n]);
+                const double v = double(f[offset_[q] + n]);
                 r += v;
                 for (int a = 0; a < 3; ++a) s[a] += L::c[std::size_t(q)][a] * v;
             }
@@ -166,26 +179,29 @@ public:
             if (!isFluid(i, j, k)) return 0.0;
             const std::int64_t n = layout_.node(i, j, k);
             for (int q = 0; q < L::Q; ++q)
-                if (!std::isfinite(double(f[q * layout_.stride + n]))) return 1.0;
+                if (!std::isfinite(double(f[offset_[q] + n]))) return 1.0;
             return 0.0;
         });
         return bad == 0.0;
     }
 
     double population(int q, int i, int j, int k) const override {
-        return double(current()[q * layout_.stride + layout_.node(i, j, k)]);
+        return double(current()[offset_[std::size_t(q)] + layout_.node(i, j, k)]);
     }
     void setPopulation(int q, int i, int j, int k, double value) override {
-        current()[q * layout_.stride + layout_.node(i, j, k)] = T(value);
+        current()[offset_[std::size_t(q)] + layout_.node(i, j, k)] = T(value);
     }
 
     void writePopulations(io::FieldFileWriter& file, const std::string& name) const override {
         Field<T> out(grid_, L::Q);
         const T* f = current();
         auto v = out.view();
+        // Solid nodes hold no populations, only what the link passes last put in their slots
+        // (which differs between the streamings and is never read before it is written): 0.
         forEachNode(grid_.global(), [&](int i, int j, int k) {
             const std::int64_t n = layout_.node(i, j, k);
-            for (int q = 0; q < L::Q; ++q) v(i, j, k, q) = f[q * layout_.stride + n];
+            const bool fluid = isFluid(i, j, k);
+            for (int q = 0; q < L::Q; ++q) v(i, j, k, q) = fluid ? f[offset_[q] + n] : T(0);
         });
         file.writeComponentMajor(name, out);
     }
@@ -197,7 +213,7 @@ public:
         const auto v = std::as_const(in).view();
         forEachNode(grid_.global(), [&](int i, int j, int k) {
             const std::int64_t n = layout_.node(i, j, k);
-            for (int q = 0; q < L::Q; ++q) f[q * layout_.stride + n] = v(i, j, k, q);
+            for (int q = 0; q < L::Q; ++q) f[offset_[q] + n] = v(i, j, k, q);
         });
     }
 
@@ -206,27 +222,56 @@ private:
     const T* current() const { return currentIsA_ ? a_.data.get() : b_.data.get(); }
     T* other() { return currentIsA_ ? b_.data.get() : a_.data.get(); }
     const double* gUsed() const { return forced_ ? settings_.g.data() : zero_; }
+    bool inPlace() const { return settings_.streaming == Streaming::inPlace; }
 
-    template <CollisionModel M>
+    // Where f_q(x) is before the next collision: (x, q), or after an AA even step (x − c_q, q̄),
+    // which is a ghost or solid slot for boundary links, filled by the local link pass.
+    void updateOffsets() {
+        const bool shifted = inPlace() && !evenNext_;
+        for (int q = 0; q < L::Q; ++q)
+            offset_[std::size_t(q)] =
+                shifted ? opposite(q) * layout_.stride - layout_.shift(L::c[std::size_t(q)])
+                        : q * layout_.stride;
+    }
+
+    void applyLinks(T* f, const BoundaryLinks& links) {
+        applyCopyLinks(f, links.copies);
+        force_ = applySolidLinks<L>(f, links.solids);
+        applyOutletLinks<L>(f, links.outlets, outletVelocity_);
+    }
+
+    template <Sweep P>
     void sweep(const T* src, T* dst) {
+        switch (settings_.collision) {
+        case CollisionModel::bgk: sweep<P, CollisionModel::bgk>(src, dst); break;
+        case CollisionModel::trt: sweep<P, CollisionModel::trt>(src, dst); break;
+        case CollisionModel::regularized: sweep<P, CollisionModel::regularized>(src, dst); break;
+        case CollisionModel::none: sweep<P, CollisionModel::none>(src, dst); break;
+        }
+    }
+
+    template <Sweep P, CollisionModel M>
+    void sweep(const T* src, T* dst) {
+        const Relaxation& r = settings_.relaxation;
         if constexpr (M == CollisionModel::none)
-            streamCollide<L, T, M, false>(src, dst, layout_, links_.spans, settings_.relaxation,
-                                          zero_);
+            streamCollide<L, P, T, M, false>(src, dst, layout_, links_.spans, r, zero_);
         else if (forced_)
-            streamCollide<L, T, M, true>(src, dst, layout_, links_.spans, settings_.relaxation,
-                                         settings_.g.data());
+            streamCollide<L, P, T, M, true>(src, dst, layout_, links_.spans, r, settings_.g.data());
         else
-            streamCollide<L, T, M, false>(src, dst, layout_, links_.spans, settings_.relaxation,
-                                          zero_);
+            streamCollide<L, P, T, M, false>(src, dst, layout_, links_.spans, r, zero_);
     }
 
     Grid grid_;
     LbmSettings settings_;
     Layout layout_;
     BoundaryLinks links_;
-    AlignedBuffer<T> a_, b_;
+    BoundaryLinks localLinks_; // in place: the links after an even (local) sweep
+    AlignedBuffer<T> a_, b_;   // in place: a_ only
     Field<std::uint8_t> solid_;
     bool currentIsA_ = true;
+    bool evenNext_ = true; // in place: the next step is an even (local) one
+    std::array<std::int64_t, L::Q> offset_{};
+    std::vector<double> outletVelocity_;
     bool forced_ = false;
     Vec3 force_ = Vec3::Zero();
     static constexpr double zero_[3] = {0, 0, 0};

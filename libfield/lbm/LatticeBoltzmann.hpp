@@ -1,8 +1,11 @@
 #pragma once
 // The lattice Boltzmann state of METHODS §4 and its step, in lattice units: populations stored
-// structure-of-arrays in double or float, two buffers (the fused kernel reads one and writes
-// the other), boundaries as link passes. The lattice, collision model and precision are chosen
-// at run time; each combination is a compiled kernel.
+// structure-of-arrays in double or float, in two buffers (the fused kernel reads one and writes
+// the other) or in one (the AA pattern, Bailey et al. 2009: even steps collide in place and
+// store each f_q* in the opposite slot, odd steps read from the neighbours and push back),
+// boundaries as link passes. The lattice, collision model, precision and streaming are chosen
+// at run time; each combination is a compiled kernel. Whatever the streaming, population(),
+// the moments and the files see the physical f_q(x) before the next collision.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -23,6 +26,7 @@ class FieldFileReader;
 namespace fieldkit::lbm {
 
 enum class Precision { float64, float32 };
+enum class Streaming { twoLattice, inPlace };
 
 struct LbmSettings {
     LatticeType lattice = LatticeType::D3Q19;
@@ -30,6 +34,7 @@ struct LbmSettings {
     Relaxation relaxation;
     std::array<double, 3> g{0, 0, 0}; // body acceleration, lattice units (F = ρ g)
     Precision precision = Precision::float64;
+    Streaming streaming = Streaming::twoLattice;
 };
 
 class LatticeBoltzmann {
@@ -46,6 +51,8 @@ public:
     virtual const LbmSettings& settings() const = 0;
     virtual const BoundaryLinks& links() const = 0;
     virtual bool isFluid(int i, int j, int k) const = 0;
+    // The memory the populations take (both buffers for two lattices, one in place).
+    virtual std::int64_t populationBytes() const = 0;
 
     // Populations at equilibrium with ρ (nullptr: 1) and u, lattice units.
     virtual void initialiseEquilibrium(const ScalarField* rho, const VectorField& u) = 0;
@@ -65,7 +72,10 @@ public:
     virtual double population(int q, int i, int j, int k) const = 0;
     virtual void setPopulation(int q, int i, int j, int k, double value) = 0;
 
-    // The populations as a (Q, nz, ny, nx) dataset in storage precision, and back (bit-exact).
+    // The populations as a (Q, nz, ny, nx) dataset in storage precision, and back (bit-exact),
+    // in the natural order f_q(x) for both streamings: a restart continues bit-identically with
+    // either, since an in-place lattice's even and odd steps compute the same values.
+    // Solid nodes are written as 0.
     virtual void writePopulations(io::FieldFileWriter& file, const std::string& name) const = 0;
     virtual void readPopulations(const io::FieldFileReader& file, const std::string& name) = 0;
 };

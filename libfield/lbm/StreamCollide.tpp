@@ -25,19 +25,32 @@ Vec3 applySolidLinks(T* dst, const std::vector<SolidLink>& links) {
     return total;
 }
 
+template <class L, class T, class Offsets>
+void outletVelocities(const T* f, const Offsets& offset, const std::vector<PressureLink>& links,
+                      const double* g, std::vector<double>& u) {
+    const std::int64_t count = std::int64_t(links.size());
+    u.resize(3 * links.size());
+#pragma omp parallel for schedule(static) if (count > parallelLinkThreshold)
+    for (std::int64_t n = 0; n < count; ++n) {
+        const PressureLink& l = links[std::size_t(n)];
+        double fl[L::Q];
+        for (int q = 0; q < L::Q; ++q) fl[q] = double(f[offset[std::size_t(q)] + l.node]);
+        const NodeMoments m = nodeMoments<L>(fl, g);
+        for (int a = 0; a < 3; ++a) u[3 * std::size_t(n) + std::size_t(a)] = m.u[a];
+    }
+}
+
 template <class L, class T>
-void applyOutletLinks(const T* src, T* dst, const Layout& layout,
-                      const std::vector<PressureLink>& links, const double* g) {
+void applyOutletLinks(T* dst, const std::vector<PressureLink>& links,
+                      const std::vector<double>& u) {
     const std::int64_t count = std::int64_t(links.size());
 #pragma omp parallel for schedule(static) if (count > parallelLinkThreshold)
     for (std::int64_t n = 0; n < count; ++n) {
         const PressureLink& l = links[std::size_t(n)];
-        double f[L::Q];
-        for (int q = 0; q < L::Q; ++q) f[q] = double(src[q * layout.stride + l.node]);
-        const NodeMoments m = nodeMoments<L>(f, g);
+        const double* v = u.data() + 3 * n;
         const auto& c = L::c[std::size_t(l.q)];
-        const double cu = c[0] * m.u[0] + c[1] * m.u[1] + c[2] * m.u[2];
-        const double usq = m.u[0] * m.u[0] + m.u[1] * m.u[1] + m.u[2] * m.u[2];
+        const double cu = c[0] * v[0] + c[1] * v[1] + c[2] * v[2];
+        const double usq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
         dst[l.to] = T(-double(dst[l.from]) +
                       2.0 * L::w[std::size_t(l.q)] * l.density * (1.0 + 4.5 * cu * cu - 1.5 * usq));
     }

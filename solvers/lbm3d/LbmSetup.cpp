@@ -74,8 +74,8 @@ Setup readSetup(const Case& c) {
     if (s.lattice.collision == lbm::CollisionModel::none && phys.g.norm() > 0)
         throw d.error("collision", "a collision model other than none with a body force g (none "
                                    "is free streaming without forces)");
-    if (d.get<std::string>("streaming") == "inPlace")
-        throw d.error("streaming", "twoLattice: in-place streaming is not available yet");
+    s.lattice.streaming = d.get<std::string>("streaming") == "inPlace" ? lbm::Streaming::inPlace
+                                                                       : lbm::Streaming::twoLattice;
 
     s.faces = latticeFaces(g, s.units);
     s.diagnosticsInterval = d.get<int>("diagnosticsInterval");

@@ -36,8 +36,10 @@ std::string describe(const Setup& s, double mach) {
     std::ostringstream o;
     o << lbm::latticeInfo(s.lattice.lattice).name << ", collision "
       << lbm::toString(s.lattice.collision) << ", "
-      << (s.lattice.precision == lbm::Precision::float32 ? "float" : "double")
-      << " populations; tau = " << s.units.tau() << ", lattice viscosity " << s.units.nuLattice()
+      << (s.lattice.precision == lbm::Precision::float32 ? "float" : "double") << " populations, "
+      << (s.lattice.streaming == lbm::Streaming::inPlace ? "in-place (AA) streaming"
+                                                         : "two lattices")
+      << "; tau = " << s.units.tau() << ", lattice viscosity " << s.units.nuLattice()
       << ", lattice Mach number " << mach << ", deltaT " << s.units.dt();
     return o.str();
 }
@@ -68,6 +70,9 @@ int main(int argc, char* argv[]) {
         log.info("Starting from time " + run.start().name +
                  (start.fromPopulations ? " (populations)" : " (equilibrium of U and rho)"));
         log.info(describe(setup, mach.mach));
+        std::ostringstream memory;
+        memory << "Populations take " << double(lbm->populationBytes()) / (1 << 20) << " MiB";
+        log.info(memory.str());
         if (setup.tauGiven)
             log.info("tau from lbm3dDict fixes deltaT; controlDict deltaT is not used");
         if (mach.warning) log.warning(*mach.warning);

@@ -1,10 +1,17 @@
 # lbm3d end to end (the unit-level properties are in tests/unit/test_lbm.cpp).
-fieldkit_integration_test(lbm3d_restart_bit_identical lbm3d/restart.sh TIMEOUT 120)
+fieldkit_integration_test(lbm3d_restart_bit_identical lbm3d/restart.sh TIMEOUT 120
+                          ARGS twoLattice)
+fieldkit_integration_test(lbm3d_restart_bit_identical_inplace lbm3d/restart.sh TIMEOUT 120
+                          ARGS inPlace)
+fieldkit_integration_test(lbm3d_inplace_and_two_lattice_agree_bit_for_bit
+                          lbm3d/streamings_agree.sh TIMEOUT 120)
 fieldkit_integration_test(lbm3d_bad_input_rejected lbm3d/bad_input.sh TIMEOUT 60)
 foreach(precision double float)
   fieldkit_integration_test(lbm3d_inlet_outlet_channel_is_poiseuille_${precision}
                             lbm3d/inlet_outlet_channel.sh TIMEOUT 120 ARGS ${precision})
 endforeach()
+fieldkit_integration_test(lbm3d_inlet_outlet_channel_is_poiseuille_double_inplace
+                          lbm3d/inlet_outlet_channel.sh TIMEOUT 120 ARGS double inPlace)
 # Validation runs (label long; docs/validation/lbm3d.md): the Re = 1000 cube against
 # Albensoeder & Kuhlmann, sphere drag at Re = 20 and 100 against Schiller-Naumann.
 fieldkit_integration_test(lbm3d_validation_cavity_re1000 lbm3d/validation_cavity_re1000.sh LONG TIMEOUT 7200)

@@ -1,6 +1,7 @@
 // Properties of the lattice Boltzmann library (METHODS §4): conservation to round-off, the
 // viscosity and convergence order of decaying Taylor-Green flow, exact TRT Poiseuille flow,
-// collisionless recurrence, mirror symmetry of the lid-driven cube, obstacle force balance.
+// collisionless recurrence, mirror symmetry of the lid-driven cube, obstacle force balance;
+// each for both streamings (two lattices and in place), which must also agree bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,15 +37,21 @@ Grid latticeGrid(Index3 n, const LatticeFaces& faces) {
 
 LbmSettings settingsOf(LatticeType lattice, CollisionModel collision, double tau,
                        std::array<double, 3> g = {0, 0, 0},
-                       Precision precision = Precision::float64) {
+                       Precision precision = Precision::float64,
+                       Streaming streaming = Streaming::twoLattice) {
     LbmSettings s;
     s.lattice = lattice;
     s.collision = collision;
     s.relaxation = Relaxation::fromTau(tau, 3.0 / 16.0);
     s.g = g;
     s.precision = precision;
+    s.streaming = streaming;
     return s;
 }
+
+constexpr Streaming streamings[] = {Streaming::twoLattice, Streaming::inPlace};
+
+std::string toString(Streaming s) { return s == Streaming::inPlace ? "inPlace" : "twoLattice"; }
 
 VectorField randomVelocity(const Grid& g, double amplitude, unsigned seed) {
     std::mt19937_64 rng(seed);
@@ -75,8 +82,8 @@ double maxDifference(const VectorField& a, const VectorField& b, int component) 
     return m;
 }
 
-std::string caseName(LatticeType l, CollisionModel c) {
-    return std::string(latticeInfo(l).name) + " " + std::string(toString(c));
+std::string caseName(LatticeType l, CollisionModel c, Streaming s) {
+    return std::string(latticeInfo(l).name) + " " + std::string(toString(c)) + " " + toString(s);
 }
 
 } // namespace
@@ -113,49 +120,57 @@ TEST(LbmConservation, MassConservedToRoundOffWithPeriodicWallAndMovingWallFaces)
     faces[zmax] = face(BoundaryKind::wall);
     const Grid g = latticeGrid({12, 10, 8}, faces);
     const int steps = 200;
-    for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
-        for (CollisionModel c : {CollisionModel::bgk, CollisionModel::trt,
-                                 CollisionModel::regularized, CollisionModel::none}) {
-            auto lbm = LatticeBoltzmann::create(g, faces, nullptr, settingsOf(l, c, 0.7));
-            lbm->initialiseEquilibrium(nullptr, randomVelocity(g, 0.05, 3));
-            const double m0 = lbm->totalMass();
-            for (int s = 0; s < steps; ++s) lbm->step();
-            // Each step adds round-off of the order of eps per population sum: steps * 1e-15
-            // relative bounds it with a wide margin; a single lost link would be ~1e-4.
-            EXPECT_NEAR(lbm->totalMass() / m0, 1.0, steps * 1e-15) << caseName(l, c);
-        }
+    for (Streaming st : streamings)
+        for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
+            for (CollisionModel c : {CollisionModel::bgk, CollisionModel::trt,
+                                     CollisionModel::regularized, CollisionModel::none}) {
+                auto lbm = LatticeBoltzmann::create(
+                    g, faces, nullptr, settingsOf(l, c, 0.7, {0, 0, 0}, Precision::float64, st));
+                lbm->initialiseEquilibrium(nullptr, randomVelocity(g, 0.05, 3));
+                const double m0 = lbm->totalMass();
+                for (int s = 0; s < steps; ++s) lbm->step();
+                // Each step adds round-off of the order of eps per population sum: steps * 1e-15
+                // relative bounds it with a wide margin; a single lost link would be ~1e-4.
+                EXPECT_NEAR(lbm->totalMass() / m0, 1.0, steps * 1e-15) << caseName(l, c, st);
+            }
 }
 
 TEST(LbmConservation, MomentumConservedOnPeriodicBoxWithoutForce) {
     const Grid g = latticeGrid({10, 12, 9}, periodicFaces());
-    for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
-        for (CollisionModel c :
-             {CollisionModel::bgk, CollisionModel::trt, CollisionModel::regularized}) {
-            auto lbm = LatticeBoltzmann::create(g, periodicFaces(), nullptr, settingsOf(l, c, 0.6));
-            lbm->initialiseEquilibrium(nullptr, randomVelocity(g, 0.05, 5));
-            const Vec3 p0 = lbm->totalMomentum();
-            for (int s = 0; s < 200; ++s) lbm->step();
-            // Round-off of sums of 1080 nodes * Q values of size ~0.05: far below 1e-12.
-            EXPECT_LT((lbm->totalMomentum() - p0).norm(), 1e-12) << caseName(l, c);
-        }
+    for (Streaming st : streamings)
+        for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
+            for (CollisionModel c :
+                 {CollisionModel::bgk, CollisionModel::trt, CollisionModel::regularized}) {
+                auto lbm = LatticeBoltzmann::create(
+                    g, periodicFaces(), nullptr,
+                    settingsOf(l, c, 0.6, {0, 0, 0}, Precision::float64, st));
+                lbm->initialiseEquilibrium(nullptr, randomVelocity(g, 0.05, 5));
+                const Vec3 p0 = lbm->totalMomentum();
+                for (int s = 0; s < 200; ++s) lbm->step();
+                // Round-off of sums of 1080 nodes * Q values of size ~0.05: far below 1e-12.
+                EXPECT_LT((lbm->totalMomentum() - p0).norm(), 1e-12) << caseName(l, c, st);
+            }
 }
 
 // Guo forcing adds exactly F = ρ g per node and step to the momentum of a periodic box.
 TEST(LbmConservation, ForcedPeriodicBoxGainsMomentumAtTheBodyForceRate) {
     const Grid g = latticeGrid({8, 6, 5}, periodicFaces());
     const std::array<double, 3> acc{1e-5, -2e-5, 3e-5};
-    for (CollisionModel c :
-         {CollisionModel::bgk, CollisionModel::trt, CollisionModel::regularized}) {
-        auto lbm = LatticeBoltzmann::create(g, periodicFaces(), nullptr,
-                                            settingsOf(LatticeType::D3Q19, c, 0.9, acc));
-        lbm->initialiseEquilibrium(nullptr, randomVelocity(g, 0.02, 9));
-        const double mass = lbm->totalMass();
-        const Vec3 p0 = lbm->totalMomentum();
-        const int steps = 100;
-        for (int s = 0; s < steps; ++s) lbm->step();
-        const Vec3 expected = p0 + steps * mass * Vec3(acc[0], acc[1], acc[2]);
-        EXPECT_LT((lbm->totalMomentum() - expected).norm(), 1e-13) << toString(c);
-    }
+    for (Streaming st : streamings)
+        for (CollisionModel c :
+             {CollisionModel::bgk, CollisionModel::trt, CollisionModel::regularized}) {
+            auto lbm = LatticeBoltzmann::create(
+                g, periodicFaces(), nullptr,
+                settingsOf(LatticeType::D3Q19, c, 0.9, acc, Precision::float64, st));
+            lbm->initialiseEquilibrium(nullptr, randomVelocity(g, 0.02, 9));
+            const double mass = lbm->totalMass();
+            const Vec3 p0 = lbm->totalMomentum();
+            const int steps = 100;
+            for (int s = 0; s < steps; ++s) lbm->step();
+            const Vec3 expected = p0 + steps * mass * Vec3(acc[0], acc[1], acc[2]);
+            EXPECT_LT((lbm->totalMomentum() - expected).norm(), 1e-13)
+                << toString(c) << " " << toString(st);
+        }
 }
 
 namespace {
@@ -193,10 +208,12 @@ struct TaylorGreen {
 };
 
 // The viscosity from a least-squares fit of ln A(t) = a − 2 ν k² t over [t0, t1].
-double measuredViscosity(LatticeType l, CollisionModel c, double tau) {
+double measuredViscosity(LatticeType l, CollisionModel c, double tau, Streaming streaming) {
     const TaylorGreen tg{64, 0.05};
     const Grid g = latticeGrid({64, 64, 1}, periodicFaces());
-    auto lbm = LatticeBoltzmann::create(g, periodicFaces(), nullptr, settingsOf(l, c, tau));
+    auto lbm =
+        LatticeBoltzmann::create(g, periodicFaces(), nullptr,
+                                 settingsOf(l, c, tau, {0, 0, 0}, Precision::float64, streaming));
     ScalarField rho = makeScalarField(g);
     VectorField u = makeVectorField(g);
     tg.initial(g, rho, u);
@@ -220,47 +237,51 @@ double measuredViscosity(LatticeType l, CollisionModel c, double tau) {
 } // namespace
 
 TEST(LbmTaylorGreen, MeasuredViscosityWithinHalfPercentOfTheory) {
-    for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
-        for (CollisionModel c : {CollisionModel::bgk, CollisionModel::trt})
-            for (double tau : {0.6, 0.8, 1.0}) {
-                const double theory = cs2 * (tau - 0.5);
-                const double measured = measuredViscosity(l, c, tau);
-                EXPECT_NEAR(measured / theory, 1.0, 0.005)
-                    << caseName(l, c) << " tau " << tau << ": nu " << measured;
-            }
+    for (Streaming st : streamings)
+        for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
+            for (CollisionModel c : {CollisionModel::bgk, CollisionModel::trt})
+                for (double tau : {0.6, 0.8, 1.0}) {
+                    const double theory = cs2 * (tau - 0.5);
+                    const double measured = measuredViscosity(l, c, tau, st);
+                    EXPECT_NEAR(measured / theory, 1.0, 0.005)
+                        << caseName(l, c, st) << " tau " << tau << ": nu " << measured;
+                }
 }
 
 TEST(LbmTaylorGreen, VelocityErrorConvergesAtSecondOrderUnderDiffusiveScaling) {
-    for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27}) {
-        const double tau = 0.8, nu = cs2 * (tau - 0.5);
-        std::vector<double> errors;
-        for (int N : {16, 32, 64}) {
-            const TaylorGreen tg{N, 0.04 * 16.0 / N}; // lattice velocity ∝ 1/N
-            const Grid g = latticeGrid({N, N, 1}, periodicFaces());
-            auto lbm = LatticeBoltzmann::create(g, periodicFaces(), nullptr,
-                                                settingsOf(l, CollisionModel::bgk, tau));
-            ScalarField rho = makeScalarField(g);
-            VectorField u = makeVectorField(g), exact = makeVectorField(g);
-            tg.initial(g, rho, u);
-            lbm->initialiseEquilibrium(&rho, u);
-            const int steps = 32 * (N / 16) * (N / 16); // the same physical time
-            for (int s = 0; s < steps; ++s) lbm->step();
-            lbm->moments(rho, u, nullptr);
-            tg.initial(g, rho, exact);
-            const double decay = std::exp(-2 * nu * tg.k() * tg.k() * steps);
-            double num = 0, den = 0;
-            for (std::int64_t n = 0; n < u.size(); ++n) {
-                num += std::pow(u.data()[n] - decay * exact.data()[n], 2);
-                den += std::pow(decay * exact.data()[n], 2);
+    for (Streaming st : streamings)
+        for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27}) {
+            const double tau = 0.8, nu = cs2 * (tau - 0.5);
+            std::vector<double> errors;
+            for (int N : {16, 32, 64}) {
+                const TaylorGreen tg{N, 0.04 * 16.0 / N}; // lattice velocity ∝ 1/N
+                const Grid g = latticeGrid({N, N, 1}, periodicFaces());
+                auto lbm = LatticeBoltzmann::create(
+                    g, periodicFaces(), nullptr,
+                    settingsOf(l, CollisionModel::bgk, tau, {0, 0, 0}, Precision::float64, st));
+                ScalarField rho = makeScalarField(g);
+                VectorField u = makeVectorField(g), exact = makeVectorField(g);
+                tg.initial(g, rho, u);
+                lbm->initialiseEquilibrium(&rho, u);
+                const int steps = 32 * (N / 16) * (N / 16); // the same physical time
+                for (int s = 0; s < steps; ++s) lbm->step();
+                lbm->moments(rho, u, nullptr);
+                tg.initial(g, rho, exact);
+                const double decay = std::exp(-2 * nu * tg.k() * tg.k() * steps);
+                double num = 0, den = 0;
+                for (std::int64_t n = 0; n < u.size(); ++n) {
+                    num += std::pow(u.data()[n] - decay * exact.data()[n], 2);
+                    den += std::pow(decay * exact.data()[n], 2);
+                }
+                errors.push_back(std::sqrt(num / den));
             }
-            errors.push_back(std::sqrt(num / den));
+            for (int r = 0; r + 1 < int(errors.size()); ++r) {
+                const double order = std::log2(errors[std::size_t(r)] / errors[std::size_t(r) + 1]);
+                EXPECT_GE(order, 1.8)
+                    << caseName(l, CollisionModel::bgk, st) << " errors " << errors[std::size_t(r)]
+                    << " -> " << errors[std::size_t(r) + 1];
+            }
         }
-        for (int r = 0; r + 1 < int(errors.size()); ++r) {
-            const double order = std::log2(errors[std::size_t(r)] / errors[std::size_t(r) + 1]);
-            EXPECT_GE(order, 1.8) << latticeInfo(l).name << " errors " << errors[std::size_t(r)]
-                                  << " -> " << errors[std::size_t(r) + 1];
-        }
-    }
 }
 
 namespace {
@@ -276,13 +297,14 @@ struct ChannelResult {
     Field<double> stress;
 };
 
-ChannelResult poiseuille(CollisionModel c, double tau, int H, LatticeType l = LatticeType::D3Q19) {
+ChannelResult poiseuille(CollisionModel c, double tau, int H, LatticeType l, Streaming st) {
     LatticeFaces faces{};
     faces[ymin] = face(BoundaryKind::wall);
     faces[ymax] = face(BoundaryKind::wall);
     const Grid g = latticeGrid({1, H, 1}, faces);
     const double nu = cs2 * (tau - 0.5), umax = 0.05, acc = 8 * nu * umax / (H * H);
-    auto lbm = LatticeBoltzmann::create(g, faces, nullptr, settingsOf(l, c, tau, {acc, 0, 0}));
+    auto lbm = LatticeBoltzmann::create(g, faces, nullptr,
+                                        settingsOf(l, c, tau, {acc, 0, 0}, Precision::float64, st));
     ScalarField rho = makeScalarField(g);
     VectorField u = makeVectorField(g), previous = makeVectorField(g);
     Field<double> stress(g, 6);
@@ -312,31 +334,38 @@ ChannelResult poiseuille(CollisionModel c, double tau, int H, LatticeType l = La
 } // namespace
 
 TEST(LbmPoiseuille, TrtWithMagicThreeSixteenthsIsExact) {
-    for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
-        for (double tau : {0.6, 1.0, 2.0}) {
-            const ChannelResult r = poiseuille(CollisionModel::trt, tau, 12, l);
-            EXPECT_LE(r.error, 1e-10) << latticeInfo(l).name << " tau " << tau;
-        }
+    for (Streaming st : streamings)
+        for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
+            for (double tau : {0.6, 1.0, 2.0}) {
+                const ChannelResult r = poiseuille(CollisionModel::trt, tau, 12, l, st);
+                EXPECT_LE(r.error, 1e-10) << caseName(l, CollisionModel::trt, st) << " tau " << tau;
+            }
 }
 
 TEST(LbmPoiseuille, TrtStressIsTheExactShearStress) {
     // σ_xy = ρ ν du/dy = ρ g (H/2 − y) for the exact profile (ρ = 1 + O(u²) here).
     const int H = 12;
     const double tau = 0.8, nu = cs2 * (tau - 0.5), acc = 8 * nu * 0.05 / (H * H);
-    const ChannelResult r = poiseuille(CollisionModel::trt, tau, H);
-    for (int j = 0; j < H; ++j) {
-        const double exact = acc * (H / 2.0 - (j + 0.5));
-        EXPECT_NEAR(r.stress(0, j, 0, 3), exact, 1e-6 * acc * H) << "j " << j;
+    for (Streaming st : streamings) {
+        const ChannelResult r = poiseuille(CollisionModel::trt, tau, H, LatticeType::D3Q19, st);
+        for (int j = 0; j < H; ++j) {
+            const double exact = acc * (H / 2.0 - (j + 0.5));
+            EXPECT_NEAR(r.stress(0, j, 0, 3), exact, 1e-6 * acc * H) << toString(st) << " j " << j;
+        }
     }
 }
 
 TEST(LbmPoiseuille, BgkConvergesAtSecondOrderAtFixedTau) {
-    std::vector<double> errors;
-    for (int H : {8, 16, 32}) errors.push_back(poiseuille(CollisionModel::bgk, 0.9, H).error);
-    for (int r = 0; r < 2; ++r) {
-        EXPECT_GT(errors[std::size_t(r)], 1e-8); // BGK is not exact: the order is measurable
-        EXPECT_GE(std::log2(errors[std::size_t(r)] / errors[std::size_t(r) + 1]), 1.8)
-            << errors[std::size_t(r)] << " -> " << errors[std::size_t(r) + 1];
+    for (Streaming st : streamings) {
+        std::vector<double> errors;
+        for (int H : {8, 16, 32})
+            errors.push_back(poiseuille(CollisionModel::bgk, 0.9, H, LatticeType::D3Q19, st).error);
+        for (int r = 0; r < 2; ++r) {
+            EXPECT_GT(errors[std::size_t(r)], 1e-8); // BGK is not exact: the order is measurable
+            EXPECT_GE(std::log2(errors[std::size_t(r)] / errors[std::size_t(r) + 1]), 1.8)
+                << toString(st) << " " << errors[std::size_t(r)] << " -> "
+                << errors[std::size_t(r) + 1];
+        }
     }
 }
 
@@ -344,38 +373,42 @@ TEST(LbmCollisionless, PopulationsReturnBitIdenticalAfterLcmSteps) {
     const Index3 n{4, 6, 5};
     const int period = std::lcm(std::lcm(n[0], n[1]), n[2]);
     const Grid g = latticeGrid(n, periodicFaces());
-    for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
-        for (Precision p : {Precision::float64, Precision::float32}) {
-            auto lbm =
-                LatticeBoltzmann::create(g, periodicFaces(), nullptr,
-                                         settingsOf(l, CollisionModel::none, 0.8, {0, 0, 0}, p));
-            const int Q = lbm->lattice().Q;
-            std::mt19937_64 rng(7);
-            std::uniform_real_distribution<double> r(0.0, 1.0);
-            std::vector<double> start;
-            for (int q = 0; q < Q; ++q)
-                for (int k = 0; k < n[2]; ++k)
-                    for (int j = 0; j < n[1]; ++j)
-                        for (int i = 0; i < n[0]; ++i) {
-                            lbm->setPopulation(q, i, j, k, r(rng));
-                            start.push_back(lbm->population(q, i, j, k));
-                        }
-            auto snapshot = [&] {
-                std::vector<double> now;
+    for (Streaming st : streamings)
+        for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
+            for (Precision p : {Precision::float64, Precision::float32}) {
+                auto lbm = LatticeBoltzmann::create(
+                    g, periodicFaces(), nullptr,
+                    settingsOf(l, CollisionModel::none, 0.8, {0, 0, 0}, p, st));
+                const int Q = lbm->lattice().Q;
+                std::mt19937_64 rng(7);
+                std::uniform_real_distribution<double> r(0.0, 1.0);
+                std::vector<double> start;
                 for (int q = 0; q < Q; ++q)
                     for (int k = 0; k < n[2]; ++k)
                         for (int j = 0; j < n[1]; ++j)
-                            for (int i = 0; i < n[0]; ++i)
-                                now.push_back(lbm->population(q, i, j, k));
-                return now;
-            };
-            for (int s = 0; s < period / 2; ++s) lbm->step();
-            EXPECT_NE(snapshot(), start); // half way the populations have moved
-            for (int s = period / 2; s < period; ++s) lbm->step();
-            const auto end = snapshot();
-            EXPECT_EQ(std::memcmp(end.data(), start.data(), start.size() * sizeof(double)), 0)
-                << latticeInfo(l).name;
-        }
+                            for (int i = 0; i < n[0]; ++i) {
+                                lbm->setPopulation(q, i, j, k, r(rng));
+                                start.push_back(lbm->population(q, i, j, k));
+                            }
+                auto snapshot = [&] {
+                    std::vector<double> now;
+                    for (int q = 0; q < Q; ++q)
+                        for (int k = 0; k < n[2]; ++k)
+                            for (int j = 0; j < n[1]; ++j)
+                                for (int i = 0; i < n[0]; ++i)
+                                    now.push_back(lbm->population(q, i, j, k));
+                    return now;
+                };
+                // Half way (an odd step: the in-place lattice is read in its shifted state) the
+                // populations have moved.
+                const int half = period / 2 + 1;
+                for (int s = 0; s < half; ++s) lbm->step();
+                EXPECT_NE(snapshot(), start);
+                for (int s = half; s < period; ++s) lbm->step();
+                const auto end = snapshot();
+                EXPECT_EQ(std::memcmp(end.data(), start.data(), start.size() * sizeof(double)), 0)
+                    << caseName(l, CollisionModel::none, st);
+            }
 }
 
 // The steady lid-driven cube at Re = 100 (lid ymax moving along x): the flow is symmetric
@@ -387,31 +420,34 @@ TEST(LbmLidDrivenCube, SteadyFlowIsMirrorSymmetricAboutTheMidPlane) {
     for (int f = 0; f < 6; ++f) faces[std::size_t(f)] = face(BoundaryKind::wall);
     faces[ymax] = face(BoundaryKind::movingWall, {lid, 0, 0});
     const Grid g = latticeGrid({N, N, N}, faces);
-    auto lbm = LatticeBoltzmann::create(g, faces, nullptr,
-                                        settingsOf(LatticeType::D3Q19, CollisionModel::trt, tau));
-    ScalarField rho = makeScalarField(g);
-    VectorField u = makeVectorField(g), previous = makeVectorField(g);
-    lbm->initialiseEquilibrium(nullptr, u);
-    const int interval = 500;
-    double change = 1;
-    for (int s = 0; s < 40 && change > 1e-9 * lid; ++s) {
-        for (int t = 0; t < interval; ++t) lbm->step();
-        lbm->moments(rho, u, nullptr);
-        change = maxDifference(u, previous);
-        previous = u;
+    for (Streaming st : streamings) {
+        auto lbm = LatticeBoltzmann::create(g, faces, nullptr,
+                                            settingsOf(LatticeType::D3Q19, CollisionModel::trt, tau,
+                                                       {0, 0, 0}, Precision::float64, st));
+        ScalarField rho = makeScalarField(g);
+        VectorField u = makeVectorField(g), previous = makeVectorField(g);
+        lbm->initialiseEquilibrium(nullptr, u);
+        const int interval = 500;
+        double change = 1;
+        for (int s = 0; s < 40 && change > 1e-9 * lid; ++s) {
+            for (int t = 0; t < interval; ++t) lbm->step();
+            lbm->moments(rho, u, nullptr);
+            change = maxDifference(u, previous);
+            previous = u;
+        }
+        // Converged: the velocity changes by less than 1e-9 U_lid over 500 steps.
+        EXPECT_LE(change, 1e-9 * lid) << toString(st);
+        EXPECT_GT(maxAbs(u), 0.1 * lid);
+        double asymmetry = 0;
+        for (int k = 0; k < N; ++k)
+            for (int j = 0; j < N; ++j)
+                for (int i = 0; i < N; ++i)
+                    for (int a = 0; a < 3; ++a) {
+                        const double mirrored = (a == 2 ? -1 : 1) * u(i, j, N - 1 - k, a);
+                        asymmetry = std::max(asymmetry, std::abs(u(i, j, k, a) - mirrored));
+                    }
+        EXPECT_LE(asymmetry, 1e-11 * lid) << toString(st);
     }
-    // Converged: the velocity changes by less than 1e-9 U_lid over 500 steps.
-    EXPECT_LE(change, 1e-9 * lid);
-    EXPECT_GT(maxAbs(u), 0.1 * lid);
-    double asymmetry = 0;
-    for (int k = 0; k < N; ++k)
-        for (int j = 0; j < N; ++j)
-            for (int i = 0; i < N; ++i)
-                for (int a = 0; a < 3; ++a) {
-                    const double mirrored = (a == 2 ? -1 : 1) * u(i, j, N - 1 - k, a);
-                    asymmetry = std::max(asymmetry, std::abs(u(i, j, k, a) - mirrored));
-                }
-    EXPECT_LE(asymmetry, 1e-11 * lid);
 }
 
 // A periodic box driven by a body force past a solid block: at steady state the momentum
@@ -423,15 +459,77 @@ TEST(LbmObstacle, MomentumExchangeBalancesTheBodyForceAtSteadyState) {
         for (int j = 3; j < 7; ++j)
             for (int i = 6; i < 10; ++i) solid(i, j, k) = 1;
     const std::array<double, 3> acc{2e-6, 0, 0};
-    for (CollisionModel c : {CollisionModel::trt, CollisionModel::regularized}) {
-        auto lbm = LatticeBoltzmann::create(g, periodicFaces(), &solid,
-                                            settingsOf(LatticeType::D3Q19, c, 0.8, acc));
-        VectorField u = makeVectorField(g);
-        lbm->initialiseEquilibrium(nullptr, u);
-        const double mass = lbm->totalMass();
-        for (int s = 0; s < 6000; ++s) lbm->step();
-        const Vec3 force = lbm->obstacleForce();
-        EXPECT_NEAR(force[0] / (mass * acc[0]), 1.0, 1e-6) << toString(c);
-        EXPECT_LT(std::abs(force[1]) + std::abs(force[2]), 1e-6 * mass * acc[0]);
-    }
+    for (Streaming st : streamings)
+        for (CollisionModel c : {CollisionModel::trt, CollisionModel::regularized}) {
+            auto lbm = LatticeBoltzmann::create(
+                g, periodicFaces(), &solid,
+                settingsOf(LatticeType::D3Q19, c, 0.8, acc, Precision::float64, st));
+            VectorField u = makeVectorField(g);
+            lbm->initialiseEquilibrium(nullptr, u);
+            const double mass = lbm->totalMass();
+            for (int s = 0; s < 6000; ++s) lbm->step();
+            const Vec3 force = lbm->obstacleForce();
+            EXPECT_NEAR(force[0] / (mass * acc[0]), 1.0, 1e-6)
+                << toString(c) << " " << toString(st);
+            EXPECT_LT(std::abs(force[1]) + std::abs(force[2]), 1e-6 * mass * acc[0]);
+        }
+}
+
+// The in-place (AA) lattice computes, node by node, the same collision of the same populations
+// as the two-lattice one, in the same pack lanes, and its boundary passes the same expressions:
+// only the storage differs, so after any number of steps (odd here, so that the in-place
+// lattice is read in its shifted state) the populations and the obstacle force agree bit for
+// bit, in every lattice, collision model and precision, in half the memory. The case has an inlet,
+// an outlet, a wall, a moving lid, a periodic axis, a body force and an obstacle whose rows leave
+// spans shorter than a pack.
+TEST(LbmStreaming, InPlaceAndTwoLatticeGiveBitIdenticalPopulations) {
+    LatticeFaces faces{};
+    faces[xmin] = face(BoundaryKind::inlet, {0.02, 0, 0});
+    faces[xmax] = face(BoundaryKind::outlet);
+    faces[ymin] = face(BoundaryKind::wall);
+    faces[ymax] = face(BoundaryKind::movingWall, {0.04, 0, 0.01});
+    const Grid g = latticeGrid({19, 9, 6}, faces);
+    Field<std::uint8_t> solid(g, 1);
+    for (int k = 0; k < 6; ++k)
+        for (int j = 2; j < 6; ++j)
+            for (int i = 5; i < 8; ++i) solid(i, j, k) = (i + j + k) % 4 != 0;
+    const int steps = 37;
+    for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
+        for (CollisionModel c : {CollisionModel::bgk, CollisionModel::trt,
+                                 CollisionModel::regularized, CollisionModel::none})
+            for (Precision p : {Precision::float64, Precision::float32}) {
+                const std::array<double, 3> acc = c == CollisionModel::none
+                                                      ? std::array<double, 3>{0, 0, 0}
+                                                      : std::array<double, 3>{1e-5, 0, -2e-6};
+                std::vector<std::vector<double>> populations;
+                std::vector<Vec3> forces;
+                std::vector<std::int64_t> bytes;
+                for (Streaming st : streamings) {
+                    auto lbm = LatticeBoltzmann::create(g, faces, &solid,
+                                                        settingsOf(l, c, 0.7, acc, p, st));
+                    lbm->initialiseEquilibrium(nullptr, randomVelocity(g, 0.03, 11));
+                    for (int s = 0; s < steps; ++s) lbm->step();
+                    std::vector<double> f;
+                    for (int q = 0; q < lbm->lattice().Q; ++q)
+                        for (int k = 0; k < 6; ++k)
+                            for (int j = 0; j < 9; ++j)
+                                for (int i = 0; i < 19; ++i)
+                                    if (lbm->isFluid(i, j, k))
+                                        f.push_back(lbm->population(q, i, j, k));
+                    populations.push_back(f);
+                    forces.push_back(lbm->obstacleForce());
+                    bytes.push_back(lbm->populationBytes());
+                }
+                const std::string name = caseName(l, c, Streaming::inPlace) +
+                                         (p == Precision::float32 ? " float" : " double");
+                ASSERT_EQ(populations[0].size(), populations[1].size());
+                EXPECT_EQ(std::memcmp(populations[0].data(), populations[1].data(),
+                                      populations[0].size() * sizeof(double)),
+                          0)
+                    << name;
+                EXPECT_EQ(std::memcmp(forces[0].data(), forces[1].data(), 3 * sizeof(double)), 0)
+                    << name;
+                EXPECT_GT(forces[0].norm(), 0.0) << name;  // the obstacle is in the flow
+                EXPECT_EQ(bytes[1] * 2, bytes[0]) << name; // one lattice instead of two
+            }
 }

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Bad input stops lbm3d before any work with exit status 1 and one line naming the problem:
-# tau <= 1/2, a lattice Mach number above 0.3, nu = 0, in-place streaming not yet available.
+# tau <= 1/2, a lattice Mach number above 0.3, nu = 0, an unknown streaming.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$FIELDKIT_SCRATCH" && mkdir -p "$FIELDKIT_SCRATCH" && cd "$FIELDKIT_SCRATCH"
@@ -17,7 +17,7 @@ expect_error() { # pattern, arguments...
 expect_error "tau" --lbm3dDict.tau=0.5
 expect_error "Mach number" --controlDict.deltaT=0.05
 expect_error "nu" --physicalProperties.nu=0
-expect_error "streaming" --lbm3dDict.streaming=inPlace
+expect_error "streaming.*twoLattice" --lbm3dDict.streaming=AA
 # Mach between 0.1 and 0.3 is a warning, and the run goes on.
 "$FIELDKIT_BIN/lbm3d" -case c --controlDict.deltaT=0.01 --controlDict.endTime=0.02 > warn.log
 grep -q "Warning.*Mach" warn.log || { echo "no Mach warning"; cat warn.log; exit 1; }

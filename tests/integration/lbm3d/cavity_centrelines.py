@@ -77,9 +77,14 @@ for name, (s, v), table, kind in (("v_min (table A)", (pa, va), A, "min"),
     rows.append((name, value, where, r[1], r[0]))
     print(f"{name}: {value:+.5f} at {where:+.4f}   reference {r[1]:+.5f} at {r[0]:+.4f}   "
           f"error {value - r[1]:+.5f} ({100 * (value - r[1]) / abs(r[1]):+.2f} %)")
-devA = np.max(np.abs(np.interp(A[:, 0], pa, va) - A[:, 1]))
-devB = np.max(np.abs(np.interp(B[:, 0], pb, ub) - B[:, 1]))
-print(f"largest deviation at the reference points: table A {devA:.5f}, table B {devB:.5f} (U_lid)")
+# At the reference points between the outermost cell centres (the wall values are boundary
+# conditions, not samples).
+inA = (A[:, 0] >= pa[0]) & (A[:, 0] <= pa[-1])
+inB = (B[:, 0] >= pb[0]) & (B[:, 0] <= pb[-1])
+devA = np.max(np.abs(np.interp(A[inA, 0], pa, va) - A[inA, 1]))
+devB = np.max(np.abs(np.interp(B[inB, 0], pb, ub) - B[inB, 1]))
+print(f"largest deviation at the {inA.sum()} + {inB.sum()} interior reference points: "
+      f"table A {devA:.5f}, table B {devB:.5f} (U_lid)")
 
 if plot:
     import subprocess
@@ -89,7 +94,7 @@ if plot:
         "\n".join(f"{a} {b}" for a, b in B) + "\ne\n"
     script = f"""set terminal pngcairo size 900,600
 set output '{plot}'
-set xlabel 'centre-line coordinate (Albensoeder & Kuhlmann axes)'
+set xlabel 'centre-line coordinate (axes of Albensoeder and Kuhlmann)'
 set ylabel 'velocity / U_lid'
 set key top left
 set grid

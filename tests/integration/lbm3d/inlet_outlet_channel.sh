@@ -10,12 +10,14 @@
 #     pressure gradient is -12 rho nu U / H^2 (within 2 %);
 #   - the pressure extrapolated to the outlet face is the prescribed 0 (within 1 % of the
 #     channel's pressure drop).
-# Usage: inlet_outlet_channel.sh [double | float]   (the population storage; default double).
+# Usage: inlet_outlet_channel.sh [double | float] [twoLattice | inPlace]   (the population storage,
+# default double; the streaming, default twoLattice).
 # FP32 storage rounds every population to 6e-8 relative each step; the lattice velocity 0.02 is a
 # difference of O(1/18) populations, so velocities and fluxes carry about 1e-5 relative noise:
 # the steady and flux bounds become 1e-4 with float, the profile and pressure bounds stay.
 set -euo pipefail
 precision=${1:-double}
+streaming=${2:-twoLattice}
 : "${FIELDKIT_BIN:?}" "${FIELDKIT_SCRATCH:?}"
 rm -rf "$FIELDKIT_SCRATCH" && mkdir -p "$FIELDKIT_SCRATCH/channel/system" "$FIELDKIT_SCRATCH/channel/constant"
 cd "$FIELDKIT_SCRATCH/channel"
@@ -39,7 +41,8 @@ velocity = 1 0 0
 [boundary.xmax]
 pressure = 0
 MD
-printf 'lattice = D3Q19\ncollision = trt\ndiagnosticsInterval = 100\nprecision = %s\n' "$precision" > system/lbm3dDict
+printf 'lattice = D3Q19\ncollision = trt\ndiagnosticsInterval = 100\nprecision = %s\nstreaming = %s\n' \
+  "$precision" "$streaming" > system/lbm3dDict
 printf 'nu = 0.1\nrho = 1\n' > constant/physicalProperties
 printf '[initial]\ntype = uniform\nvelocity = 0 0 0\n' > system/setFieldsDict
 "$FIELDKIT_BIN/setFields" -case . > log.setFields

@@ -4,7 +4,8 @@
 # moving along +x at U = 1, nu = 1e-3, lattice lid speed 0.05, from rest to t = 50 (steady:
 # asserted by the change of U between the last two writes, 5 time units apart, below 1e-3 U).
 # Prints the extrema of both profiles with their errors and writes a plot of the profiles.
-# Usage: validation_cavity_re1000.sh [N ...]   (default 64; cells per side)
+# Usage: validation_cavity_re1000.sh [N ...]   (default 64; cells per side). Rerunning it skips
+# finished runs and resumes stopped ones from their latest time.
 set -euo pipefail
 : "${FIELDKIT_BIN:?}" "${FIELDKIT_SCRATCH:?}" "${FIELDKIT_SOURCE:?}"
 export PATH="$FIELDKIT_BIN:$PATH"
@@ -17,7 +18,10 @@ cd "$FIELDKIT_SCRATCH"
 status=0
 for n in "${sizes[@]}"; do
   dir="cavity_Re1000_N$n"
-  if [ ! -d "$dir/50" ]; then
+  if [ ! -d "$dir/50" ] && [ -f "$dir/log.setFields" ]; then # resume a stopped run
+    echo "resuming $dir"
+    lbm3d -case "$dir" --controlDict.startFrom=latestTime >> "$dir/log.lbm3d"
+  elif [ ! -d "$dir/50" ]; then
     rm -rf "$dir" && mkdir -p "$dir/system" "$dir/constant"
     cat > "$dir/system/controlDict" <<CD
 application = lbm3d

@@ -2,11 +2,13 @@
 # Sphere drag at Re = 20 and 100 (lbm3d, D3Q19 TRT) against Schiller-Naumann
 # Cd = 24/Re (1 + 0.15 Re^0.687): 2.61 and 1.09 (../shared/reference/README.md).
 # D = 20 cells, lattice inlet speed 0.05; a channel 8D long (velocity inlet 3D upstream of the
-# centre, pressure outlet 5D downstream) with periodic sides of width H, i.e. a square array of
+# centre, pressure outlet 5D downstream; SPHERE_UPSTREAM and SPHERE_DOWNSTREAM, in D, change
+# them) with periodic sides of width H, i.e. a square array of
 # spheres H apart. The blockage correction: Cd is measured at H = 3D, 4D and 6D and fitted by
 # Cd(H) = Cd_inf + a (D/H)^p (three points, three unknowns); Cd_inf is compared with 5 %.
 # Cd is the mean over the last writeInterval of the run (steady flow at these Re).
-# Usage: validation_sphere_drag.sh [RE ...]   (default 20 100)
+# Usage: validation_sphere_drag.sh [RE ...]   (default 20 100). Rerunning it skips finished runs
+# and resumes stopped ones from their latest time.
 set -euo pipefail
 : "${FIELDKIT_BIN:?}" "${FIELDKIT_SCRATCH:?}"
 export PATH="$FIELDKIT_BIN:$PATH"
@@ -16,10 +18,12 @@ mkdir -p "$FIELDKIT_SCRATCH"
 cd "$FIELDKIT_SCRATCH"
 
 cells_per_d=${SPHERE_CELLS_PER_D:-20} # the smoke check of this script uses 4
+upstream=${SPHERE_UPSTREAM:-3}         # inlet to centre, in D
+downstream=${SPHERE_DOWNSTREAM:-5}     # centre to outlet, in D
 dt=$(awk "BEGIN { print 0.05 / $cells_per_d }") # U = 1, D = 1: lattice speed 0.05
 make_case() { # DIR RE H_OVER_D END
   local dir=$1 re=$2 h=$3 end=$4
-  local ny=$((h * cells_per_d)) nx=$((8 * cells_per_d))
+  local ny=$((h * cells_per_d)) nx=$(((upstream + downstream) * cells_per_d))
   rm -rf "$dir" && mkdir -p "$dir/system" "$dir/constant"
   cat > "$dir/system/controlDict" <<CD
 application = lbm3d
@@ -30,7 +34,7 @@ fftwPlanner = estimate
 CD
   cat > "$dir/system/meshDict" <<MD
 cells = $nx $ny $ny
-length = 8 $h $h
+length = $((upstream + downstream)) $h $h
 [boundary]
 xmin = inlet
 xmax = outlet
@@ -51,7 +55,7 @@ type = uniform
 velocity = 1 0 0
 [region.sphere]
 shape = sphere
-centre = 3 $(awk "BEGIN { print $h / 2 }") $(awk "BEGIN { print $h / 2 }")
+centre = $upstream $(awk "BEGIN { print $h / 2 }") $(awk "BEGIN { print $h / 2 }")
 radius = 0.5
 solid = true
 SF
@@ -62,18 +66,27 @@ for re in "${res[@]}"; do
   [ "$re" -ge 100 ] && end=15
   for h in 3 4 6; do
     dir="sphere_Re${re}_H${h}"
-    if [ -f "$dir/postProcessing/forces.csv" ] && [ -d "$dir/$end" ]; then continue; fi
-    make_case "$dir" "$re" "$h" "$end"
-    setFields -case "$dir" > "$dir/log.setFields"
-    echo "running $dir"
-    lbm3d -case "$dir" > "$dir/log.lbm3d"
+    [ "$upstream/$downstream" = 3/5 ] || dir="${dir}_L${upstream}+${downstream}"
+    if [ -d "$dir/$end" ]; then continue; fi
+    if [ -f "$dir/log.setFields" ]; then # resume a stopped run (SIGTERM writes the current time)
+      echo "resuming $dir"
+      lbm3d -case "$dir" --controlDict.startFrom=latestTime >> "$dir/log.lbm3d"
+    else
+      make_case "$dir" "$re" "$h" "$end"
+      setFields -case "$dir" > "$dir/log.setFields"
+      echo "running $dir"
+      lbm3d -case "$dir" > "$dir/log.lbm3d"
+    fi
     grep MLUPS "$dir/log.lbm3d" || true
   done
 done
 
-/usr/bin/python3 - "${res[@]}" <<'PY'
-import sys
+suffix=""
+[ "$upstream/$downstream" = 3/5 ] || suffix="_L${upstream}+${downstream}"
+SUFFIX=$suffix /usr/bin/python3 - "${res[@]}" <<'PY'
+import os, sys
 import numpy as np
+suffix = os.environ["SUFFIX"]
 
 def forces(case):
     rows = [l for l in open(f"{case}/postProcessing/forces.csv") if l.strip() and not l.startswith("#")]
@@ -104,7 +117,7 @@ for re in map(int, sys.argv[1:]):
     lams, cds = [], []
     print(f"Re = {re}: Schiller-Naumann Cd = {reference:.4f}")
     for h in (3, 4, 6):
-        f = forces(f"sphere_Re{re}_H{h}")
+        f = forces(f"sphere_Re{re}_H{h}" + suffix)
         t, cd = f["time"], f["Cd"]
         last = cd[t >= 0.75 * end].mean()
         before = cd[(t >= 0.5 * end) & (t < 0.75 * end)].mean()
