@@ -21,6 +21,8 @@ std::string usage(const Application& app) {
         << app.synopsis << "\n\n"
         << "  -case DIR              the case directory (default: the current directory)\n"
         << "  -help                  print this message\n";
+    if (app.acceptsParallel)
+        out << "  -parallel              run on the ranks of mpirun (z slabs, collective output)\n";
     std::ostringstream own;
     own << app.options;
     if (!app.options.options().empty()) out << own.str();
@@ -42,6 +44,7 @@ CommandLine parseCommandLine(int argc, const char* const argv[], const Applicati
 
     po::options_description all;
     all.add_options()("case", po::value<std::string>(), "case directory")("help", "usage");
+    if (app.acceptsParallel) all.add_options()("parallel", "run on the ranks of mpirun");
     all.add(app.options);
 
     // Single-dash long options as OpenFOAM writes them (-case), no guessing of abbreviations.
@@ -105,6 +108,7 @@ CommandLine parseCommandLine(int argc, const char* const argv[], const Applicati
         std::cout << usage(app);
         std::exit(0);
     }
+    cl.parallel = cl.options.count("parallel") > 0;
     if (cl.options.count("case")) cl.caseDir = cl.options["case"].as<std::string>();
     return cl;
 }

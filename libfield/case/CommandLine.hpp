@@ -18,6 +18,7 @@ struct Application {
     std::vector<DictionarySchema>
         dictionaries; // the dictionaries it reads, for -help and overrides
     boost::program_options::options_description options{"Options"}; // its own flags
+    bool acceptsParallel = false; // -parallel: a run on the ranks of mpirun (solvers only)
 };
 
 struct CommandLine {
@@ -25,6 +26,7 @@ struct CommandLine {
     std::map<std::string, Overrides> overrides; // by dictionary name
     boost::program_options::variables_map options;
     std::string invocation; // the command as typed, for the log header
+    bool parallel = false;  // -parallel given (only where Application::acceptsParallel)
 
     const Overrides& overridesOf(const std::string& dictionary) const;
     bool has(const std::string& option) const { return options.count(option) > 0; }

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/Error.hpp"
 #include "core/Loop.hpp"
+#include "parallel/Halo.hpp"
 #include "spectral/Spectral.hpp"
 
 namespace fieldkit {
@@ -68,10 +70,12 @@ double centralDerivative(const FieldView<const double>& v, const Grid& g, int c,
     const int n = g.cells(a);
     const double h = g.spacing(a);
     Index3 idx{i, j, k};
+    // A periodic axis that a slab does not span is read from its ghost planes, unwrapped.
+    const bool wrap = g.periodic(a) && g.local().lo[a] == 0 && g.local().hi[a] == n - 1;
     auto at = [&](int shift) {
         Index3 q = idx;
         q[a] += shift;
-        if (g.periodic(a)) q[a] = ((q[a] % n) + n) % n;
+        if (wrap) q[a] = ((q[a] % n) + n) % n;
         return v(q[0], q[1], q[2], c);
     };
     if (g.periodic(a)) return (at(1) - at(-1)) / (2 * h);
@@ -233,6 +237,40 @@ Diagnostics computeDiagnostics(const DiagnosticsInput& in) {
     }
     d.dissipation = 2 * in.nu * d.enstrophy;
     d.maxDivergence = maxCentralDivergence(U);
+    return d;
+}
+
+Diagnostics computeDiagnostics(const DiagnosticsInput& in, const parallel::SlabDecomposition& slabs,
+                               const parallel::Communicator& comm) {
+    if (!comm.isParallel()) return computeDiagnostics(in);
+    if (!in.omega || in.rho || in.particles)
+        throw std::invalid_argument("computeDiagnostics on slabs: grid U and omega, uniform rho");
+    const Grid& g = *in.grid;
+    const VectorField U = parallel::withGhosts(*in.U, 1, slabs, comm);
+    const VectorField omega = parallel::withGhosts(*in.omega, 1, slabs, comm);
+    const double share = double(U.interior().count()) / double(g.cellCount());
+    const Vec3 p = gridMomentum(U, nullptr, in.rho0);
+    const Vec3 l = gridAngularMomentum(U, nullptr, in.rho0);
+    double sums[9] = {p[0],
+                      p[1],
+                      p[2],
+                      l[0],
+                      l[1],
+                      l[2],
+                      share * gridKineticEnergy(U, nullptr, in.rho0),
+                      share * enstrophyOf(omega),
+                      share * helicityOf(U, omega)};
+    comm.sum(std::span<double>(sums));
+    Diagnostics d;
+    d.mass = gridMass(g, nullptr, in.rho0);
+    d.momentum = Vec3(sums[0], sums[1], sums[2]);
+    d.angularMomentum = Vec3(sums[3], sums[4], sums[5]);
+    d.kineticEnergy = sums[6];
+    d.enstrophy = sums[7];
+    d.helicity = sums[8];
+    d.dissipation = 2 * in.nu * d.enstrophy;
+    d.maxDivergenceOmega = comm.max(maxCentralDivergence(omega));
+    d.maxDivergence = comm.max(maxCentralDivergence(U));
     return d;
 }
 

@@ -13,6 +13,8 @@
 #include "core/Grid.hpp"
 #include "core/ParticleSet.hpp"
 #include "core/Vec3.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/SlabDecomposition.hpp"
 
 namespace fieldkit {
 
@@ -52,6 +54,14 @@ struct DiagnosticsInput {
 };
 
 Diagnostics computeDiagnostics(const DiagnosticsInput& in);
+// The same on the slabs of a parallel run (collective; grid fields U and omega of the rank's
+// slab, uniform density, no particles): each rank's partial sums and maxima over its slab
+// (parallelSum, deterministic within the rank), the averages weighted by the slab's share of
+// the cells, combined by one Communicator::sum (MPI_Allreduce: reproducible for a given rank
+// count; across rank counts the summation order differs, so the values agree to round-off).
+// The central divergences read one ghost plane across the slab faces. Serially it is the first.
+Diagnostics computeDiagnostics(const DiagnosticsInput& in, const parallel::SlabDecomposition& slabs,
+                               const parallel::Communicator& comm);
 
 // The pieces, for tests and solvers that need one of them.
 double gridMass(const Grid& g, const ScalarField* rho, double rho0);

@@ -54,4 +54,21 @@ void fillGhosts(Field<T>& f, const SlabDecomposition& slabs, const Communicator&
                                 g, slabs, comm);
 }
 
+// A copy of f's interior with `ghosts` ghost cells, filled by fillGhosts: for stencils that read
+// across the slab faces (back-traces, central differences) of fields kept without ghosts.
+template <class T>
+Field<T> withGhosts(const Field<T>& f, int ghosts, const SlabDecomposition& slabs,
+                    const Communicator& comm) {
+    Field<T> out(f.grid(), f.components(), ghosts, f.name());
+    const auto in = f.view();
+    auto o = out.view();
+    const Box b = f.interior();
+    for (int c = 0; c < f.components(); ++c)
+        for (int k = b.lo[2]; k <= b.hi[2]; ++k)
+            for (int j = b.lo[1]; j <= b.hi[1]; ++j)
+                for (int i = b.lo[0]; i <= b.hi[0]; ++i) o(i, j, k, c) = in(i, j, k, c);
+    fillGhosts(out, slabs, comm);
+    return out;
+}
+
 } // namespace fieldkit::parallel

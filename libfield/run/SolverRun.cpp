@@ -4,9 +4,11 @@
 #include <cmath>
 
 #include "io/Csv.hpp"
+#include "io/ParallelTimeDirectory.hpp"
 #include "io/TimeDirectoryWriter.hpp"
 #include "io/TimeName.hpp"
 #include "output/XdmfIndex.hpp"
+#include "parallel/StopFlag.hpp"
 #include "run/Signals.hpp"
 
 namespace fieldkit {
@@ -31,22 +33,26 @@ io::TimeEntry findStartTime(const Case& c) {
                                     " (run setFields first, or startFrom = latestTime)");
 }
 
-SolverRun::SolverRun(const Case& c, std::string solver, Log& log)
-    : case_(&c), solver_(std::move(solver)), log_(&log) {
-    io::removeStaleTemporaries(c.dir());
+SolverRun::SolverRun(const Case& c, std::string solver, Log& log,
+                     const parallel::Communicator& comm)
+    : case_(&c), comm_(comm), solver_(std::move(solver)), log_(&log) {
+    // Rank 0 clears the temporaries before any rank lists the times, so all find the same start
+    // (or all throw the same InputError).
+    if (comm_.isRoot()) io::removeStaleTemporaries(c.dir());
+    comm_.barrier();
     start_ = findStartTime(c);
     restarted_ = start_.value > c.control().startTime;
     // Rows after the start time belong to a run being replaced. A run that is not a restart
     // writes the start time's row itself, so that row goes too (else a run killed before its
     // first write, then run again, would leave the start row twice).
     const double margin = restarted_ ? 0.0 : 1e-9 * std::max(1.0, std::abs(start_.value));
-    io::truncatePostProcessing(c.dir(), start_.value - margin);
+    if (comm_.isRoot()) io::truncatePostProcessing(c.dir(), start_.value - margin);
     installStopHandlers();
 }
 
 void SolverRun::startClock(double time, std::int64_t step) {
     clock_ = std::make_unique<TimeControl>(case_->control(), time, step);
-    progress_ = std::make_unique<ProgressBar>(time, case_->control().endTime);
+    if (comm_.isRoot()) progress_ = std::make_unique<ProgressBar>(time, case_->control().endTime);
 }
 
 io::FileMeta SolverRun::metaNow() const {
@@ -58,13 +64,28 @@ io::FileMeta SolverRun::metaNow() const {
 }
 
 void SolverRun::writeTime(const FileWriter& writeFiles) {
-    io::TimeDirectoryWriter writer(case_->dir(), clock_->time(), case_->control().timePrecision);
-    writeFiles(writer.path(), metaNow());
-    writer.commit();
-    writeXdmfIndex(case_->dir(), case_->grid());
+    if (!comm_.isParallel()) {
+        io::TimeDirectoryWriter writer(case_->dir(), clock_->time(),
+                                       case_->control().timePrecision);
+        writeFiles(writer.path(), metaNow());
+        writer.commit();
+        writeXdmfIndex(case_->dir(), case_->grid());
+        return;
+    }
+    io::ParallelTimeDirectory dir(case_->dir(), clock_->time(), case_->control().timePrecision,
+                                  comm_);
+    writeFiles(dir.path(), metaNow());
+    dir.commit();
+    if (comm_.isRoot()) writeXdmfIndex(case_->dir(), case_->grid());
+}
+
+bool SolverRun::stopRequested() {
+    stopping_ = parallel::stopRequestedOnAnyRank(comm_);
+    return stopping_;
 }
 
 void SolverRun::reportStep(const std::string& summary, bool written) {
+    if (!comm_.isRoot()) return;
     if (written) {
         if (progress_) progress_->finish();
         log_->time(io::timeName(clock_->time(), case_->control().timePrecision));
@@ -77,8 +98,10 @@ void SolverRun::reportStep(const std::string& summary, bool written) {
 }
 
 void SolverRun::finish(const std::string& closing) {
+    if (!comm_.isRoot()) return;
     if (progress_) progress_->finish();
-    if (stopRequested())
+    // Serially the flag itself (as before: also a signal after the last step's check).
+    if (stopping_ || (!comm_.isParallel() && fieldkit::stopRequested()))
         log_->info("Stopped by signal: wrote time " +
                    io::timeName(clock_->time(), case_->control().timePrecision));
     if (!closing.empty()) log_->info(closing);

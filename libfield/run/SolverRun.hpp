@@ -3,6 +3,12 @@
 // complete time), clear a crashed run's temporaries, cut postProcessing/*.csv back to the start
 // time on a restart, catch SIGINT/SIGTERM, and write each time directory atomically with the
 // case's XDMF index refreshed after it.
+//
+// On the ranks of a parallel run (a Communicator from parallel::MpiSession) every rank makes the
+// SolverRun: rank 0 alone clears temporaries, cuts the CSVs, prints the log and progress and
+// writes the XDMF index; a time directory is a ParallelTimeDirectory that all ranks write into
+// and rank 0 commits; the stop flag is or-ed over the ranks once per step. With the serial
+// stand-in (the default) nothing differs from a run without MPI.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -12,6 +18,7 @@
 #include "case/Case.hpp"
 #include "io/FileMeta.hpp"
 #include "io/TimeDirectories.hpp"
+#include "parallel/Communicator.hpp"
 #include "run/Log.hpp"
 #include "run/TimeControl.hpp"
 
@@ -19,7 +26,11 @@ namespace fieldkit {
 
 class SolverRun {
 public:
-    SolverRun(const Case& c, std::string solver, Log& log);
+    // Collective when comm is parallel.
+    SolverRun(const Case& c, std::string solver, Log& log,
+              const parallel::Communicator& comm = parallel::Communicator::serial());
+
+    const parallel::Communicator& communicator() const { return comm_; }
 
     const Case& caseDir() const { return *case_; }
     const io::TimeEntry& start() const { return start_; }
@@ -33,10 +44,15 @@ public:
     const TimeControl& clock() const { return *clock_; }
 
     // Writes the current time directory: writeFiles(dir, meta) puts its files into dir, a hidden
-    // temporary renamed into place only when all are written.
+    // temporary renamed into place only when all are written. Collective when parallel: every
+    // rank's writeFiles gets the same dir and writes its part (collective HDF5 files).
     using FileWriter =
         std::function<void(const std::filesystem::path& dir, const io::FileMeta& meta)>;
     void writeTime(const FileWriter& writeFiles);
+
+    // Whether SIGINT/SIGTERM asked the run to stop: read once per step, after the step, so every
+    // rank (or-ed over the ranks: collective when parallel) stops after the same step.
+    bool stopRequested();
 
     // The log lines and progress bar of one step: every step on the bar, a "Time =" line at writes.
     void reportStep(const std::string& summary, bool written);
@@ -45,6 +61,8 @@ public:
 
 private:
     const Case* case_;
+    parallel::Communicator comm_;
+    bool stopping_ = false; // what stopRequested() last returned
     std::string solver_;
     Log* log_;
     io::TimeEntry start_;

@@ -352,4 +352,11 @@ void DistributedSpectral::velocityFromVorticity(const VectorField& omega, Vector
     for (int c = 0; c < 3; ++c) s.inverse(s.spec[c].get(), u, c);
 }
 
+std::filesystem::path mpiWisdomFile(const std::filesystem::path& serialWisdomFile) {
+    if (serialWisdomFile.empty()) return {};
+    std::filesystem::path p = serialWisdomFile;
+    p += ".mpi";
+    return p;
+}
+
 } // namespace fieldkit

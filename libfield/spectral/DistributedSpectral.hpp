@@ -69,4 +69,9 @@ private:
     std::unique_ptr<detail::DistributedState> state_;
 };
 
+// The wisdom file of the parallel runs of a case: `<serial file>.mpi` (empty stays empty). FFTW's
+// wisdom header signs the set of registered solvers, which fftw_mpi_init extends, so the
+// serial and the MPI planners reject each other's wisdom: each kind of run keeps its own file.
+std::filesystem::path mpiWisdomFile(const std::filesystem::path& serialWisdomFile);
+
 } // namespace fieldkit

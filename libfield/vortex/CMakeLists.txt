@@ -1,2 +1,3 @@
 target_sources(field PRIVATE CovectorStep.cpp Pse.cpp VicStep.cpp VortexDiagnostics.cpp
-                             VortexSettings.cpp VortexSpectral.cpp VortexTransfer.cpp)
+                             VortexSettings.cpp VortexSpectral.cpp VortexSpectralSlabs.cpp
+                             VortexTransfer.cpp)

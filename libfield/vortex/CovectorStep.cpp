@@ -1,6 +1,7 @@
 #include "vortex/CovectorStep.hpp"
 
 #include "core/Loop.hpp"
+#include "parallel/Halo.hpp"
 #include "particles/NodeBuffer.hpp"
 #include "vortex/VortexTransfer.hpp"
 
@@ -16,12 +17,15 @@ void centralGradient4(const VectorField& d, GradientField& grad) {
     const auto v = d.view();
     const auto out = grad.view();
     const Index3 n = g.cells();
-    parallelFor(g.global(), [&](int i, int j, int k) {
+    const Box cells = g.local();
+    parallelFor(cells, [&](int i, int j, int k) {
         const int at[3] = {i, j, k};
         for (int e = 0; e < 3; ++e) {
+            // An axis the slab does not span is read from the ghost planes, unwrapped.
+            const bool whole = cells.lo[e] == 0 && cells.hi[e] == n[e] - 1;
             auto shifted = [&](int by, int c) {
                 int idx[3] = {at[0], at[1], at[2]};
-                idx[e] = ((idx[e] + by) % n[e] + n[e]) % n[e];
+                idx[e] = whole ? ((idx[e] + by) % n[e] + n[e]) % n[e] : idx[e] + by;
                 return v(idx[0], idx[1], idx[2], c);
             };
             const double inv = 1.0 / (12.0 * g.spacing(e));
@@ -37,8 +41,17 @@ void centralGradient4(const VectorField& d, GradientField& grad) {
 void covectorStep(CovectorState& s, VortexSpectral& spectral, const Settings& settings, double nu,
                   double dt) {
     const Grid& g = s.U.grid();
-    const std::size_t np = std::size_t(g.cellCount());
+    const Box cells = g.local(); // the whole grid, or this rank's slab
+    const std::size_t np = std::size_t(cells.count());
     const NodeNumbering number(g);
+    const parallel::SlabDecomposition* slabs = spectral.slabs();
+    const int ghosts = slabGhostPlanes(settings.interpolation);
+    // Samples of a field at the back-traced points: on a slab from its ghosted copy.
+    auto sample = [&](const VectorField& f, const PointArrays& x, PointArrays& values) {
+        if (!slabs) return sampleVector(f, settings.interpolation, x, values);
+        sampleVectorOnSlab(parallel::withGhosts(f, ghosts, *slabs, *spectral.communicator()),
+                           settings.interpolation, x, values);
+    };
 
     // 1. ū, the extrapolated midpoint velocity
     VectorField ubar(s.U);
@@ -55,8 +68,8 @@ void covectorStep(CovectorState& s, VortexSpectral& spectral, const Settings& se
     // 2. Φ(x): dX/ds = −ū(X) from the cell centres
     PointArrays x0;
     for (auto& a : x0) a.resize(np);
-    parallelFor(g.global(), [&](int i, int j, int k) {
-        const std::size_t q = std::size_t(number(i, j, k));
+    parallelFor(cells, [&](int i, int j, int k) {
+        const std::size_t q = std::size_t(number(i, j, k - cells.lo[2]));
         const Vec3 c = g.cellCentre(i, j, k);
         for (int a = 0; a < 3; ++a) x0[std::size_t(a)][q] = c[a];
     });
@@ -76,7 +89,7 @@ void covectorStep(CovectorState& s, VortexSpectral& spectral, const Settings& se
                 xs[q] = xb[q] - dt * sum;
             }
         }
-        sampleVector(ubar, settings.interpolation, X, kv[std::size_t(st)]);
+        sample(ubar, X, kv[std::size_t(st)]);
     }
     VectorField displacement(g, 3, 0, "d");
     for (int c = 0; c < 3; ++c) {
@@ -95,9 +108,13 @@ void covectorStep(CovectorState& s, VortexSpectral& spectral, const Settings& se
 
     // 3. ∇Φ = I + ∇d;  4. u* = (∇Φ)ᵀ uⁿ(Φ)
     GradientField gradD = makeGradientField(g);
-    centralGradient4(displacement, gradD);
+    if (slabs)
+        centralGradient4(parallel::withGhosts(displacement, 2, *slabs, *spectral.communicator()),
+                         gradD);
+    else
+        centralGradient4(displacement, gradD);
     PointArrays uAtPhi;
-    sampleVector(s.U, settings.interpolation, X, uAtPhi);
+    sample(s.U, X, uAtPhi);
     s.Uprevious = s.U;
     s.previousDeltaT = dt;
     for (int e = 0; e < 3; ++e) {

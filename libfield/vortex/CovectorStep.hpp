@@ -36,7 +36,12 @@ void covectorDerived(CovectorState& s, VortexSpectral& spectral);
 void covectorStep(CovectorState& s, VortexSpectral& spectral, const Settings& settings, double nu,
                   double dt);
 
-// ∂d_i/∂x_j by fourth-order central differences on the periodic grid, component 3 i + j.
+// ∂d_i/∂x_j by fourth-order central differences on the periodic grid, component 3 i + j. On a
+// slab of a parallel run d must hold 2 ghost z-planes (parallel::withGhosts).
+//
+// On slabs (spectral made on a SlabDecomposition) the step runs on the rank's z-planes: the
+// back-traces sample ghosted copies (sampleVectorOnSlab, slabGhostPlanes(kernel) planes), so the
+// Courant number of the step must be <= 1.
 void centralGradient4(const VectorField& d, GradientField& grad);
 
 } // namespace fieldkit::vortex

@@ -6,6 +6,7 @@
 
 #include "core/Field.hpp"
 #include "core/Vec3.hpp"
+#include "parallel/Communicator.hpp"
 #include "vortex/VortexSpectral.hpp"
 
 namespace fieldkit::vortex {
@@ -32,7 +33,10 @@ private:
 // the circular mean per axis), so c moves continuously out of the box with the vortex.
 class CentroidTracker {
 public:
-    Vec3 update(const VectorField& omega);
+    // Collective on the slabs of a parallel run (each sum over the rank's slab, then summed
+    // over the ranks).
+    Vec3 update(const VectorField& omega,
+                const parallel::Communicator& comm = parallel::Communicator::serial());
     std::optional<Vec3> last() const { return last_; }
     void restore(const Vec3& c) { last_ = c; }
 
@@ -44,6 +48,8 @@ struct StepLimits {
     double maxSpeedOverDx = 0; // max_i max_a |u_a| / dx_a: Courant number = Δt × this
     double maxGradient = 0; // ‖∇u‖∞ = max_i max_r Σ_c |∂u_r/∂x_c| (the row-sum norm)
 };
-StepLimits stepLimits(const VectorField& U, const GradientField& gradU);
+// Collective on slabs: the maxima over every rank.
+StepLimits stepLimits(const VectorField& U, const GradientField& gradU,
+                      const parallel::Communicator& comm = parallel::Communicator::serial());
 
 } // namespace fieldkit::vortex

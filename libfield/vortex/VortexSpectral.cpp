@@ -5,6 +5,7 @@
 
 #include "core/Loop.hpp"
 #include "spectral/SpectralState.hpp"
+#include "vortex/VortexSpectralSlabs.hpp"
 
 namespace fieldkit::vortex {
 
@@ -44,10 +45,28 @@ VortexSpectral::VortexSpectral(const Grid& grid, FftPlanner planner,
                                const std::filesystem::path& wisdomFile)
     : grid_(grid), state_(std::make_unique<State>(grid, planner, wisdomFile)) {}
 
+VortexSpectral::VortexSpectral(const parallel::SlabDecomposition& slabs,
+                               const parallel::Communicator& comm, FftPlanner planner,
+                               const std::filesystem::path& wisdomFile)
+    : grid_(slabs.localGrid()) {
+    if (comm.isParallel())
+        slabs_ = std::make_unique<Slabs>(slabs, comm, planner, wisdomFile);
+    else
+        state_ = std::make_unique<State>(grid_, planner, wisdomFile);
+}
+
 VortexSpectral::~VortexSpectral() = default;
+
+const parallel::SlabDecomposition* VortexSpectral::slabs() const {
+    return slabs_ ? &slabs_->slabs : nullptr;
+}
+const parallel::Communicator* VortexSpectral::communicator() const {
+    return slabs_ ? &slabs_->comm : nullptr;
+}
 
 void VortexSpectral::velocityFromVorticity(const VectorField& omega, const SpectralFilter& filter,
                                            const Vec3& mean, VectorField& u, GradientField& gradU) {
+    if (slabs_) return velocityFromVorticityOnSlabs(omega, filter, mean, u, gradU);
     State& s = *state_;
     auto& fft = s.fft;
     fft.check(omega, 3, "omega");
@@ -81,6 +100,7 @@ void VortexSpectral::velocityFromVorticity(const VectorField& omega, const Spect
 }
 
 void VortexSpectral::project(VectorField& f, const SpectralFilter& filter, const Vec3& mean) {
+    if (slabs_) return projectOnSlabs(f, filter, mean);
     State& s = *state_;
     auto& fft = s.fft;
     fft.check(f, 3, "the projected field");
@@ -108,6 +128,7 @@ void VortexSpectral::project(VectorField& f, const SpectralFilter& filter, const
 }
 
 void VortexSpectral::gradient(const VectorField& u, GradientField& gradU) {
+    if (slabs_) return gradientOnSlabs(u, gradU);
     State& s = *state_;
     auto& fft = s.fft;
     fft.check(u, 3, "u");

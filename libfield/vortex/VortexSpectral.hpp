@@ -17,6 +17,8 @@
 #include "core/Field.hpp"
 #include "core/Grid.hpp"
 #include "core/Vec3.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/SlabDecomposition.hpp"
 #include "spectral/Spectral.hpp"
 
 namespace fieldkit::vortex {
@@ -34,6 +36,12 @@ struct SpectralFilter {
 class VortexSpectral {
 public:
     VortexSpectral(const Grid& grid, FftPlanner planner, const std::filesystem::path& wisdomFile);
+    // On the slabs of a parallel run (collective; FFTW-MPI through DistributedSpectral): every
+    // operator below then takes and gives this rank's slab fields (slabs.localGrid(), any ghost
+    // width, ghosts untouched), with the same transforms and mode formulas as on one rank, so
+    // results equal the serial ones to round-off. With the serial stand-in it is the first form.
+    VortexSpectral(const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm,
+                   FftPlanner planner, const std::filesystem::path& wisdomFile);
     ~VortexSpectral();
     VortexSpectral(const VortexSpectral&) = delete;
     VortexSpectral& operator=(const VortexSpectral&) = delete;
@@ -52,12 +60,22 @@ public:
     static constexpr int transformsProject = 6;
     static constexpr int transformsGradient = 11;
     const Grid& grid() const { return grid_; }
+    // The decomposition and ranks of a parallel run; null serially.
+    const parallel::SlabDecomposition* slabs() const;
+    const parallel::Communicator* communicator() const;
 
 private:
     struct State;
+    struct Slabs;
     void inverseGradient(GradientField& gradU); // from the spectra in uhat
+    void velocityFromVorticityOnSlabs(const VectorField& omega, const SpectralFilter& filter,
+                                      const Vec3& mean, VectorField& u, GradientField& gradU);
+    void projectOnSlabs(VectorField& f, const SpectralFilter& filter, const Vec3& mean);
+    void gradientOnSlabs(const VectorField& u, GradientField& gradU);
+    void inverseGradientOnSlabs(GradientField& gradU);
     Grid grid_;
     std::unique_ptr<State> state_;
+    std::unique_ptr<Slabs> slabs_;
 };
 
 // ω = ∇ × u from the gradient (ω_x = ∂w/∂y − ∂v/∂z, ...): the curl at no transform's cost.

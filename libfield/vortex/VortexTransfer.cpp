@@ -3,6 +3,9 @@
 #include "vortex/VortexTransfer.hpp"
 
 #include <stdexcept>
+#include <string>
+
+#include "core/Error.hpp"
 
 #include "core/Loop.hpp"
 #include "particles/Gather.hpp"
@@ -30,14 +33,16 @@ void requireSameSize(const PointArrays& x) {
 }
 
 // values[c][q] = f_c at node q, for sampled fields the points of which are the cell centres.
+// On a slab (a parallel run) node q counts the slab's cells, its first plane q = 0.
 template <std::size_t N>
 void copyNodeValues(const Field<double>& f, std::array<std::vector<double>, N>& values) {
     const Grid& grid = f.grid();
     const NodeNumbering number(grid);
     const auto v = f.view();
-    for (auto& a : values) a.resize(std::size_t(grid.cellCount()));
-    parallelFor(grid.global(), [&](int i, int j, int k) {
-        const std::size_t q = std::size_t(number(i, j, k));
+    const Box cells = grid.local();
+    for (auto& a : values) a.resize(std::size_t(cells.count()));
+    parallelFor(cells, [&](int i, int j, int k) {
+        const std::size_t q = std::size_t(number(i, j, k - cells.lo[2]));
         for (std::size_t c = 0; c < N; ++c) values[c][q] = v(i, j, k, int(c));
     });
 }
@@ -45,13 +50,13 @@ void copyNodeValues(const Field<double>& f, std::array<std::vector<double>, N>& 
 } // namespace
 
 bool onCellCentres(const Grid& grid, const PointArrays& x) {
-    if (x[0].size() != std::size_t(grid.cellCount())) return false;
+    const Box cells = grid.local();
+    if (x[0].size() != std::size_t(cells.count())) return false;
     const NodeNumbering number(grid);
-    const Index3 n = grid.cells();
-    for (int k = 0; k < n[2]; ++k) // serial with an early exit: moved points fail at once
-        for (int j = 0; j < n[1]; ++j)
-            for (int i = 0; i < n[0]; ++i) {
-                const std::size_t q = std::size_t(number(i, j, k));
+    for (int k = cells.lo[2]; k <= cells.hi[2]; ++k) // serial, early exit: moved points fail
+        for (int j = cells.lo[1]; j <= cells.hi[1]; ++j)
+            for (int i = cells.lo[0]; i <= cells.hi[0]; ++i) {
+                const std::size_t q = std::size_t(number(i, j, k - cells.lo[2]));
                 const Vec3 c = grid.cellCentre(i, j, k);
                 if (x[0][q] != c[0] || x[1][q] != c[1] || x[2][q] != c[2]) return false;
             }
@@ -136,6 +141,63 @@ void sampleVector(const VectorField& f, InterpolationKernel kernel, const PointA
             for (int c = 0; c < 3; ++c) values[std::size_t(c)][q] = s[c];
         }
     });
+}
+
+int slabGhostPlanes(InterpolationKernel kernel) {
+    return withInterpolationKernel(kernel, [](auto k) { return decltype(k)::width / 2 + 1; });
+}
+
+void sampleVectorOnSlab(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
+                        PointArrays& values) {
+    const Grid& grid = f.grid();
+    if (f.components() != 3 || !(f.interior() == grid.local()))
+        throw std::invalid_argument("vortex: the sampled field must have 3 components on the slab");
+    requireSameSize(x);
+    if (onCellCentres(grid, x)) {
+        copyNodeValues(f, values);
+        return;
+    }
+    // The node buffer holds the slab and its ghost planes: plane k at (k − first) nx ny.
+    const Box all = f.allocated();
+    const int first = all.lo[2], last = all.hi[2];
+    const auto v = f.view();
+    const NodeNumbering number(grid);
+    NodeBuffer4 nodes(std::size_t(number.nxy) * std::size_t(last - first + 1));
+    for (int k = first; k <= last; ++k)
+        for (int j = 0; j < grid.cells(1); ++j)
+            for (int i = 0; i < grid.cells(0); ++i)
+                nodes[std::size_t(number(i, j, k - first))] =
+                    Node4{v(i, j, k, 0), v(i, j, k, 1), v(i, j, k, 2), 0.0};
+    const StencilGrid g(grid);
+    const StencilAxis& z = g.axis[2];
+    const std::size_t np = x[0].size();
+    for (auto& a : values) a.resize(np);
+    int outside = 0;
+    withInterpolationKernel(kernel, [&](auto kern) {
+        using K = decltype(kern);
+        // z is not wrapped: the base of s + n (s ≥ −n, so K::base's truncation is a floor).
+        const int shift = z.n;
+#pragma omp parallel for schedule(static) reduction(+ : outside)
+        for (std::size_t q = 0; q < np; ++q) {
+            Stencil<K::width> st;
+            computeStencil<K>(g, {x[0][q], x[1][q], x[2][q]}, st);
+            const double s = (x[2][q] - z.origin) * z.invSpacing;
+            const int base = K::base(s + shift) - shift;
+            K::weights(s - 0.5 - base, st.w[2]);
+            if (base < first || base + K::width - 1 > last) {
+                ++outside;
+                continue;
+            }
+            for (int a = 0; a < K::width; ++a) st.node[2][a] = base + a - first;
+            Node4 sum;
+            gatherSum(nodes.data(), number, st, sum);
+            for (int c = 0; c < 3; ++c) values[std::size_t(c)][q] = sum[c];
+        }
+    });
+    if (outside > 0)
+        throw RunError("vortex3d -parallel: " + std::to_string(outside) +
+                       " back-traced points reach beyond the " + std::to_string(f.ghosts()) +
+                       " ghost planes of a slab; reduce maxCo or deltaT (Courant number <= 1)");
 }
 
 void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,

@@ -31,6 +31,18 @@ void spreadVorticity(const ParticleSet& p, VectorField& omega);
 void sampleVector(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
                   PointArrays& values);
 
+// sampleVector on a slab of a parallel run: f holds the rank's z-planes and ghost planes filled
+// by parallel::fillGhosts; x and y wrap periodically, z does not (the ghost planes hold the
+// planes across the slab's faces, periodic ones included). Points are the rank's back-traces.
+// RunError when a point's stencil reaches beyond the ghost planes.
+void sampleVectorOnSlab(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
+                        PointArrays& values);
+// The ghost width sampleVectorOnSlab needs for back-traces of at most one cell's move along z
+// (Courant number <= 1): a W-node kernel at s = k + 1/2 + δ reads planes floor(k + δ) − (W/2 − 1)
+// to floor(k + δ) + W/2, so W/2 + 1 planes serve |δ| < 2, leaving room for the overshoot of the
+// interpolated stage velocities over max |u|.
+int slabGhostPlanes(InterpolationKernel kernel);
+
 // u and ∇u at the points with M4' (the vortex-in-cell interpolation).
 struct VelocitySamples {
     PointArrays u;

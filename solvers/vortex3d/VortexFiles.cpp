@@ -4,6 +4,7 @@
 
 #include "core/Error.hpp"
 #include "io/FieldFile.hpp"
+#include "io/ParallelFieldFile.hpp"
 #include "io/ParticleFile.hpp"
 
 namespace fieldkit::vortex3d {
@@ -14,12 +15,15 @@ namespace {
 
 constexpr const char* solverName = "vortex3d";
 
-void checkFinite(const Field<double>& f, const std::filesystem::path& file,
-                 const std::string& name) {
-    for (std::int64_t n = 0; n < f.size(); ++n)
-        if (!std::isfinite(f.data()[n]))
-            throw InputError(file.string() + ": dataset '" + name +
-                             "' holds a non-finite value; expected finite numbers");
+// Every rank checks its slab; the verdict is shared so that all ranks throw together.
+void checkFinite(const Field<double>& f, const std::filesystem::path& file, const std::string& name,
+                 const parallel::Communicator* comm) {
+    bool bad = false;
+    for (std::int64_t n = 0; n < f.size() && !bad; ++n) bad = !std::isfinite(f.data()[n]);
+    if (comm) bad = comm->anyTrue(bad);
+    if (bad)
+        throw InputError(file.string() + ": dataset '" + name +
+                         "' holds a non-finite value; expected finite numbers");
 }
 
 // ω = ∇ × P U, for a start from a velocity alone.
@@ -36,7 +40,8 @@ VectorField vorticityOfVelocity(VectorField U, VortexSpectral& spectral, const S
 
 Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry& start,
                     VortexSpectral& spectral, SolverState& s) {
-    const Grid& g = c.grid();
+    const Grid& g = spectral.grid(); // the whole grid, or this rank's slab
+    const parallel::Communicator* comm = spectral.communicator();
     const auto fieldsPath = start.path / "fields.h5";
     if (!std::filesystem::exists(fieldsPath))
         throw InputError(fieldsPath.string() +
@@ -48,11 +53,11 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
     VectorField U(g, 3, 0, "U"), omega(g, 3, 0, "omega");
     if (hasU) {
         fields.read("U", U);
-        checkFinite(U, fieldsPath, "U");
+        checkFinite(U, fieldsPath, "U", comm);
     }
     if (hasOmega) {
         fields.read("omega", omega);
-        checkFinite(omega, fieldsPath, "omega");
+        checkFinite(omega, fieldsPath, "omega", comm);
     }
     // A time this solver wrote continues exactly; anything else is a fresh initial state.
     const bool ours = fields.meta().solver == solverName;
@@ -115,8 +120,9 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
 }
 
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Case& c,
-                    const Settings& settings, const SolverState& s) {
-    io::FieldFileWriter fields(dir / "fields.h5", c.grid(), meta);
+                    const Settings& settings, const SolverState& s,
+                    const parallel::Communicator& comm) {
+    io::ParallelFieldFileWriter fields(dir / "fields.h5", s.U().grid(), meta, comm);
     fields.write("U", s.U());
     fields.write("omega", s.omega());
     fields.writeAttribute("method",

@@ -11,6 +11,7 @@
 #include "case/Case.hpp"
 #include "io/FileMeta.hpp"
 #include "io/TimeDirectories.hpp"
+#include "parallel/Communicator.hpp"
 #include "vortex/CovectorStep.hpp"
 #include "vortex/VicStep.hpp"
 #include "vortex/VortexDiagnostics.hpp"
@@ -38,7 +39,9 @@ struct SolverState {
 Start readStartTime(const Case& c, const vortex::Settings& settings, const io::TimeEntry& start,
                     vortex::VortexSpectral& spectral, SolverState& s);
 
+// Collective: fields.h5 written by every rank of comm (the serial writer with the stand-in).
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Case& c,
-                    const vortex::Settings& settings, const SolverState& s);
+                    const vortex::Settings& settings, const SolverState& s,
+                    const parallel::Communicator& comm);
 
 } // namespace fieldkit::vortex3d

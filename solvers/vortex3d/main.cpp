@@ -3,6 +3,7 @@
 // for u and ∇u by FFT, move the particles and stretch their circulation; then remesh, with the
 // vorticity projected solenoidal, dealiased and diffused. Each step of covector: the backward
 // flow map, the pull-back u* = (∇Φ)ᵀ u(Φ), then the FFT projection with the viscous factor.
+// With -parallel under mpirun (covector only) each rank steps its z slab (docs/SCALING.md).
 #include <cmath>
 #include <iostream>
 #include <omp.h>
@@ -14,9 +15,12 @@
 #include "case/CommandLine.hpp"
 #include "case/SolverDictionaries.hpp"
 #include "diagnostics/DiagnosticsCsv.hpp"
+#include "parallel/RankMain.hpp"
+#include "parallel/SlabDecomposition.hpp"
 #include "run/Main.hpp"
-#include "run/Signals.hpp"
 #include "run/SolverRun.hpp"
+#include "spectral/DistributedSpectral.hpp"
+#include "vortex/VortexTransfer.hpp"
 
 using namespace fieldkit;
 using namespace fieldkit::vortex;
@@ -31,6 +35,7 @@ Application vortex3dApplication() {
                    "on a periodic box.";
     app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
                         vortex3dDictSchema()};
+    app.acceptsParallel = true;
     return app;
 }
 
@@ -38,7 +43,9 @@ const std::vector<std::string> extraColumns{"dissipationFromEnergy", "centroid_x
                                             "centroid_z"};
 
 // One diagnostics row: METHODS §6 on the solver's U and omega, −dE/dt and the centroid.
-void sampleDiagnostics(SolverState& s, const Case& c, double time, DiagnosticsCsv& csv,
+// The CSV is rank 0's (null on the other ranks).
+void sampleDiagnostics(SolverState& s, const Case& c, const parallel::SlabDecomposition& slabs,
+                       const parallel::Communicator& comm, double time, DiagnosticsCsv* csv,
                        Diagnostics& d) {
     DiagnosticsInput in;
     in.grid = &c.grid();
@@ -46,10 +53,10 @@ void sampleDiagnostics(SolverState& s, const Case& c, double time, DiagnosticsCs
     in.omega = &s.omega();
     in.rho0 = c.physics().rho;
     in.nu = c.physics().nu;
-    d = computeDiagnostics(in);
+    d = computeDiagnostics(in, slabs, comm);
     const double rate = s.energyRate.add(time, d.kineticEnergy);
-    const Vec3 centre = s.centroid.update(s.omega());
-    csv.write(time, d, {rate, centre[0], centre[1], centre[2]});
+    const Vec3 centre = s.centroid.update(s.omega(), comm);
+    if (csv) csv->write(time, d, {rate, centre[0], centre[1], centre[2]});
 }
 
 // The largest step allowed by maxCo (velocity CFL) and by Δt ‖∇u‖∞ ≤ lagrangianCfl.
@@ -78,87 +85,107 @@ void checkHealthy(const Diagnostics& d, double initialEnergy, std::int64_t step,
                        hint);
 }
 
+// The run on one process, or on this rank's z slab of a parallel run (comm from -parallel).
+int runVortex3d(const CommandLine& commandLine, const parallel::Communicator& comm) {
+    const Case vcase(commandLine, "vortex3d");
+    const Settings settings = readSettings(vcase, comm);
+    const Grid& grid = vcase.grid();
+    const parallel::SlabDecomposition slabs(grid, comm); // serially the whole grid
+    const double nu = settings.diffusion == Diffusion::none ? 0.0 : vcase.physics().nu;
+    const double rho = vcase.physics().rho;
+
+    Log log(parallel::rootOutput(comm));
+    log.header("vortex3d", commandLine.invocation, vcase.dir().string(), comm.size(),
+               omp_get_max_threads());
+    SolverRun run(vcase, "vortex3d", log, comm);
+    VortexSpectral spectral(
+        slabs, comm, vcase.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate,
+        comm.isParallel() ? mpiWisdomFile(vcase.fftwWisdomFile()) : vcase.fftwWisdomFile());
+
+    SolverState s;
+    const Start start = readStartTime(vcase, settings, run.start(), spectral, s);
+    run.startClock(start.time, start.step);
+    const bool vic = settings.method == Method::vic;
+    log.info("Starting from time " + run.start().name + " with " + std::string(start.from) +
+             "; method " + (vic ? "vic" : "covector") + ", " +
+             (settings.dealias ? "2/3-rule dealiasing" : "no dealiasing"));
+    if (vcase.physics().nu > 0 && settings.diffusion == Diffusion::none)
+        log.warning("diffusion = none: the run is inviscid although nu > 0");
+    const StepLimits initial = stepLimits(s.U(), s.gradU(), comm);
+    if (!vcase.control().maxCo) {
+        const double dt = vcase.control().deltaT;
+        if (dt * initial.maxSpeedOverDx > 1)
+            throw vcase.controlDict().error("deltaT",
+                                            "a step with Courant number <= 1; it gives " +
+                                                std::to_string(dt * initial.maxSpeedOverDx));
+        if (dt * initial.maxGradient > settings.lagrangianCfl)
+            throw vcase.controlDict().error(
+                "deltaT",
+                "deltaT max|grad u| <= lagrangianCfl = " + std::to_string(settings.lagrangianCfl) +
+                    "; it gives " + std::to_string(dt * initial.maxGradient));
+    }
+    log.info("");
+
+    std::unique_ptr<DiagnosticsCsv> diagnostics; // rank 0's
+    if (comm.isRoot())
+        diagnostics = std::make_unique<DiagnosticsCsv>(vcase.postProcessing() / "diagnostics.csv",
+                                                       grid, true, extraColumns);
+    Diagnostics d;
+    if (!run.restarted())
+        sampleDiagnostics(s, vcase, slabs, comm, run.clock().time(), diagnostics.get(), d);
+    // The slabs' shares of the energy summed over the ranks (1 × E serially).
+    const double share = double(slabs.localGrid().local().count()) / double(grid.cellCount());
+    const double initialEnergy = comm.sum(share * gridKineticEnergy(s.U(), nullptr, rho));
+
+    while (run.clock().running()) {
+        const StepLimits limits = stepLimits(s.U(), s.gradU(), comm);
+        const double dt =
+            run.clock().deltaT(stableDeltaT(limits, vcase.control().maxCo, settings.lagrangianCfl));
+        if (comm.isParallel() && dt * limits.maxSpeedOverDx > 1)
+            throw vcase.controlDict().error(
+                vcase.control().maxCo ? "maxCo" : "deltaT",
+                "a step with Courant number <= 1 with -parallel (the back-trace reads " +
+                    std::to_string(slabGhostPlanes(settings.interpolation)) +
+                    " ghost planes across a slab face); it gives " +
+                    std::to_string(dt * limits.maxSpeedOverDx));
+        const std::int64_t step = run.clock().step() + 1;
+        if (vic)
+            vicStep(*s.vic, spectral, settings, nu, rho, dt, step % settings.remeshInterval == 0);
+        else
+            covectorStep(*s.covector, spectral, settings, nu, dt);
+
+        // Read the stop flag once (on every rank alike): a signal arriving later in the step is
+        // served by the next.
+        const bool stopping = run.stopRequested();
+        const bool writeNow = run.clock().advance(dt) || stopping;
+        if (writeNow || step % settings.diagnosticsInterval == 0) {
+            sampleDiagnostics(s, vcase, slabs, comm, run.clock().time(), diagnostics.get(), d);
+            checkHealthy(d, initialEnergy, step, run.clock().time());
+        }
+        if (writeNow) {
+            if (diagnostics) diagnostics->flush();
+            run.writeTime([&](const std::filesystem::path& dir, const io::FileMeta& meta) {
+                writeTimeFiles(dir, meta, vcase, settings, s, comm);
+            });
+        }
+        std::ostringstream summary;
+        summary << "deltaT = " << dt << "  Courant = " << dt * limits.maxSpeedOverDx
+                << "  deltaT |grad u| = " << dt * limits.maxGradient
+                << "  kineticEnergy = " << d.kineticEnergy << "  enstrophy = " << d.enstrophy;
+        run.reportStep(summary.str(), writeNow);
+        if (stopping) break;
+    }
+    run.finish();
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[]) {
     return runMain("vortex3d", [&] {
         const CommandLine commandLine = parseCommandLine(argc, argv, vortex3dApplication());
-        const Case vcase(commandLine, "vortex3d");
-        const Settings settings = readSettings(vcase);
-        const Grid& grid = vcase.grid();
-        const double nu = settings.diffusion == Diffusion::none ? 0.0 : vcase.physics().nu;
-        const double rho = vcase.physics().rho;
-
-        Log log(std::cout);
-        log.header("vortex3d", commandLine.invocation, vcase.dir().string(), 1,
-                   omp_get_max_threads());
-        SolverRun run(vcase, "vortex3d", log);
-        VortexSpectral spectral(grid,
-                                vcase.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate,
-                                vcase.fftwWisdomFile());
-
-        SolverState s;
-        const Start start = readStartTime(vcase, settings, run.start(), spectral, s);
-        run.startClock(start.time, start.step);
-        const bool vic = settings.method == Method::vic;
-        log.info("Starting from time " + run.start().name + " with " + std::string(start.from) +
-                 "; method " + (vic ? "vic" : "covector") + ", " +
-                 (settings.dealias ? "2/3-rule dealiasing" : "no dealiasing"));
-        if (vcase.physics().nu > 0 && settings.diffusion == Diffusion::none)
-            log.warning("diffusion = none: the run is inviscid although nu > 0");
-        const StepLimits initial = stepLimits(s.U(), s.gradU());
-        if (!vcase.control().maxCo) {
-            const double dt = vcase.control().deltaT;
-            if (dt * initial.maxSpeedOverDx > 1)
-                throw vcase.controlDict().error("deltaT",
-                                                "a step with Courant number <= 1; it gives " +
-                                                    std::to_string(dt * initial.maxSpeedOverDx));
-            if (dt * initial.maxGradient > settings.lagrangianCfl)
-                throw vcase.controlDict().error(
-                    "deltaT", "deltaT max|grad u| <= lagrangianCfl = " +
-                                  std::to_string(settings.lagrangianCfl) + "; it gives " +
-                                  std::to_string(dt * initial.maxGradient));
-        }
-        log.info("");
-
-        DiagnosticsCsv diagnostics(vcase.postProcessing() / "diagnostics.csv", grid, true,
-                                   extraColumns);
-        Diagnostics d;
-        if (!run.restarted()) sampleDiagnostics(s, vcase, run.clock().time(), diagnostics, d);
-        const double initialEnergy = gridKineticEnergy(s.U(), nullptr, rho);
-
-        while (run.clock().running()) {
-            const StepLimits limits = stepLimits(s.U(), s.gradU());
-            const double dt = run.clock().deltaT(
-                stableDeltaT(limits, vcase.control().maxCo, settings.lagrangianCfl));
-            const std::int64_t step = run.clock().step() + 1;
-            if (vic)
-                vicStep(*s.vic, spectral, settings, nu, rho, dt,
-                        step % settings.remeshInterval == 0);
-            else
-                covectorStep(*s.covector, spectral, settings, nu, dt);
-
-            // Read the stop flag once: a signal arriving later in the step is served by the next.
-            const bool stopping = stopRequested();
-            const bool writeNow = run.clock().advance(dt) || stopping;
-            if (writeNow || step % settings.diagnosticsInterval == 0) {
-                sampleDiagnostics(s, vcase, run.clock().time(), diagnostics, d);
-                checkHealthy(d, initialEnergy, step, run.clock().time());
-            }
-            if (writeNow) {
-                diagnostics.flush();
-                run.writeTime([&](const std::filesystem::path& dir, const io::FileMeta& meta) {
-                    writeTimeFiles(dir, meta, vcase, settings, s);
-                });
-            }
-            std::ostringstream summary;
-            summary << "deltaT = " << dt << "  Courant = " << dt * limits.maxSpeedOverDx
-                    << "  deltaT |grad u| = " << dt * limits.maxGradient
-                    << "  kineticEnergy = " << d.kineticEnergy << "  enstrophy = " << d.enstrophy;
-            run.reportStep(summary.str(), writeNow);
-            if (stopping) break;
-        }
-        run.finish();
-        return 0;
+        const parallel::MpiSession mpi(argc, argv, commandLine.parallel);
+        return parallel::runOnRanks("vortex3d", mpi,
+                                    [&] { return runVortex3d(commandLine, mpi.communicator()); });
     });
 }

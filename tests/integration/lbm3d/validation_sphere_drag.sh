@@ -1,10 +1,9 @@
 #!/bin/bash
 # Sphere drag at Re = 20 and 100 (lbm3d, D3Q19 TRT) against Schiller-Naumann
 # Cd = 24/Re (1 + 0.15 Re^0.687): 2.61 and 1.09 (../shared/reference/README.md).
-# D = 20 cells, lattice inlet speed 0.05; a channel 8D long (velocity inlet 3D upstream of the
+# D = 20 cells, lattice inlet speed 0.05; a channel 11D long (velocity inlet 6D upstream of the
 # centre, pressure outlet 5D downstream; SPHERE_UPSTREAM and SPHERE_DOWNSTREAM, in D, change
-# them) with periodic sides of width H, i.e. a square array of
-# spheres H apart. The blockage correction: Cd is measured at H = 3D, 4D and 6D and fitted by
+# them) with periodic sides of width H, i.e. a square array of spheres H apart. The blockage correction: Cd is measured at H = 3D, 4D and 6D and fitted by
 # Cd(H) = Cd_inf + a (D/H)^p (three points, three unknowns); Cd_inf is compared with 5 %.
 # Cd is the mean over the last writeInterval of the run (steady flow at these Re).
 # Usage: validation_sphere_drag.sh [RE ...]   (default 20 100). Rerunning it skips finished runs
@@ -18,8 +17,9 @@ mkdir -p "$FIELDKIT_SCRATCH"
 cd "$FIELDKIT_SCRATCH"
 
 cells_per_d=${SPHERE_CELLS_PER_D:-20} # the smoke check of this script uses 4
-upstream=${SPHERE_UPSTREAM:-3}         # inlet to centre, in D
+upstream=${SPHERE_UPSTREAM:-6}         # inlet to centre, in D (3 raises Cd_inf by 5 %)
 downstream=${SPHERE_DOWNSTREAM:-5}     # centre to outlet, in D
+streaming=${SPHERE_STREAMING:-inPlace} # bit-identical to twoLattice, and faster
 dt=$(awk "BEGIN { print 0.05 / $cells_per_d }") # U = 1, D = 1: lattice speed 0.05
 make_case() { # DIR RE H_OVER_D END
   local dir=$1 re=$2 h=$3 end=$4
@@ -44,6 +44,7 @@ MD
   cat > "$dir/system/lbm3dDict" <<LD
 lattice = D3Q19
 collision = trt
+streaming = $streaming
 diagnosticsInterval = 100
 referenceVelocity = 1
 referenceArea = 0.7853981633974483
@@ -65,8 +66,7 @@ for re in "${res[@]}"; do
   end=10
   [ "$re" -ge 100 ] && end=15
   for h in 3 4 6; do
-    dir="sphere_Re${re}_H${h}"
-    [ "$upstream/$downstream" = 3/5 ] || dir="${dir}_L${upstream}+${downstream}"
+    dir="sphere_Re${re}_H${h}_L${upstream}+${downstream}"
     if [ -d "$dir/$end" ]; then continue; fi
     if [ -f "$dir/log.setFields" ]; then # resume a stopped run (SIGTERM writes the current time)
       echo "resuming $dir"
@@ -81,9 +81,7 @@ for re in "${res[@]}"; do
   done
 done
 
-suffix=""
-[ "$upstream/$downstream" = 3/5 ] || suffix="_L${upstream}+${downstream}"
-SUFFIX=$suffix /usr/bin/python3 - "${res[@]}" <<'PY'
+SUFFIX="_L${upstream}+${downstream}" /usr/bin/python3 - "${res[@]}" <<'PY'
 import os, sys
 import numpy as np
 suffix = os.environ["SUFFIX"]
