@@ -43,7 +43,9 @@ zmax = wall
 [boundary.ymax]
 velocity = 1 0 0
 MD
-    printf 'lattice = D3Q19\ncollision = trt\ndiagnosticsInterval = 500\n' > "$dir/system/lbm3dDict"
+    # In place: bit-identical to twoLattice and about twice as fast.
+    printf 'lattice = D3Q19\ncollision = trt\nstreaming = inPlace\ndiagnosticsInterval = 500\n' \
+      > "$dir/system/lbm3dDict"
     printf 'nu = 0.001\n' > "$dir/constant/physicalProperties"
     printf '[initial]\ntype = uniform\nvelocity = 0 0 0\n' > "$dir/system/setFieldsDict"
     setFields -case "$dir" > "$dir/log.setFields"

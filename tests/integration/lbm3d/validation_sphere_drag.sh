@@ -3,9 +3,11 @@
 # Cd = 24/Re (1 + 0.15 Re^0.687): 2.61 and 1.09 (../shared/reference/README.md).
 # D = 20 cells, lattice inlet speed 0.05; a channel 11D long (velocity inlet 6D upstream of the
 # centre, pressure outlet 5D downstream; SPHERE_UPSTREAM and SPHERE_DOWNSTREAM, in D, change
-# them) with periodic sides of width H, i.e. a square array of spheres H apart. The blockage correction: Cd is measured at H = 3D, 4D and 6D and fitted by
-# Cd(H) = Cd_inf + a (D/H)^p (three points, three unknowns); Cd_inf is compared with 5 %.
-# Cd is the mean over the last writeInterval of the run (steady flow at these Re).
+# them) with periodic sides of width H, i.e. a square array of spheres H apart. The blockage
+# correction: Cd is measured at H = 3D, 4D and 6D and fitted by Cd(H) = Cd_inf + a (D/H)^p
+# (three points, three unknowns); Cd_inf is compared with 5 %.
+# Cd is the mean over the last quarter of the run (steady flow at these Re; t = 30 D/U for
+# Re = 20, 45 for Re = 100, so that the acoustic transient has died out).
 # Usage: validation_sphere_drag.sh [RE ...]   (default 20 100). Rerunning it skips finished runs
 # and resumes stopped ones from their latest time.
 set -euo pipefail
@@ -63,13 +65,14 @@ SF
 }
 
 for re in "${res[@]}"; do
-  end=10
-  [ "$re" -ge 100 ] && end=15
+  end=30 # D/U: the inlet-outlet acoustic waves die out slowly (quarter means move by 1-2 % at 10)
+  [ "$re" -ge 100 ] && end=45
   for h in 3 4 6; do
     dir="sphere_Re${re}_H${h}_L${upstream}+${downstream}"
     if [ -d "$dir/$end" ]; then continue; fi
     if [ -f "$dir/log.setFields" ]; then # resume a stopped run (SIGTERM writes the current time)
       echo "resuming $dir"
+      sed -i "s/^endTime = .*/endTime = $end/" "$dir/system/controlDict" # a run made shorter
       lbm3d -case "$dir" --controlDict.startFrom=latestTime >> "$dir/log.lbm3d"
     else
       make_case "$dir" "$re" "$h" "$end"
@@ -110,7 +113,7 @@ def fit(lams, cds):
 
 ok = True
 for re in map(int, sys.argv[1:]):
-    end = 15 if re >= 100 else 10
+    end = 45 if re >= 100 else 30
     reference = 24 / re * (1 + 0.15 * re**0.687)
     lams, cds = [], []
     print(f"Re = {re}: Schiller-Naumann Cd = {reference:.4f}")
