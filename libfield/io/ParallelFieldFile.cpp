@@ -4,77 +4,12 @@
 #include <type_traits>
 
 #include "io/FieldFile.hpp"
+#include "io/FieldLayout.hpp"
 #include "io/ParallelHdf5.hpp"
 
 namespace fieldkit::io {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-// The rank's slab in the global dataset and in its allocated buffer (as FieldFile.cpp lays a
-// field out): scalar and component-major fields are selected in place, point-major
-// (nz, ny, nx, n) ones go through a packed copy of the interior.
-struct SlabLayout {
-    h5::Dims fileDims, fileStart, count;
-    h5::Dims memDims, memStart, memCount;
-    bool packed = false;
-};
-
-template <class T>
-SlabLayout slabLayout(const Grid& grid, const Field<T>& f, bool componentMajor) {
-    const Box in = f.interior();
-    const Box all = f.allocated();
-    const auto nc = hsize_t(f.components());
-    auto zyx = [](Index3 v) { return h5::Dims{hsize_t(v[2]), hsize_t(v[1]), hsize_t(v[0])}; };
-    const h5::Dims global = zyx(grid.cells());
-    const h5::Dims start = zyx(in.lo);
-    const h5::Dims count = zyx({in.size(0), in.size(1), in.size(2)});
-    const h5::Dims allocated = zyx({all.size(0), all.size(1), all.size(2)});
-    const h5::Dims offset = zyx({in.lo[0] - all.lo[0], in.lo[1] - all.lo[1], in.lo[2] - all.lo[2]});
-    auto with = [](hsize_t first, const h5::Dims& d) {
-        h5::Dims r{first};
-        r.insert(r.end(), d.begin(), d.end());
-        return r;
-    };
-    SlabLayout l;
-    if (componentMajor || nc == 1) {
-        l.fileDims = componentMajor ? with(nc, global) : global;
-        l.fileStart = componentMajor ? with(0, start) : start;
-        l.count = componentMajor ? with(nc, count) : count;
-        l.memDims = with(nc, allocated); // (1, nz, ny, nx) for a scalar: same element count
-        l.memStart = with(0, offset);
-        l.memCount = with(nc, count);
-    } else {
-        l.fileDims = global;
-        l.fileDims.push_back(nc);
-        l.fileStart = start;
-        l.fileStart.push_back(0);
-        l.count = count;
-        l.count.push_back(nc);
-        l.memDims = l.count;
-        l.memStart = h5::Dims(4, 0);
-        l.memCount = l.count;
-        l.packed = true;
-    }
-    return l;
-}
-
-template <class T>
-std::vector<T> packInterior(const Field<T>& f) {
-    const Box in = f.interior();
-    const int nc = f.components();
-    std::vector<T> out(std::size_t(in.count() * nc));
-    const auto v = f.view();
-    std::size_t n = 0;
-    for (int k = in.lo[2]; k <= in.hi[2]; ++k)
-        for (int j = in.lo[1]; j <= in.hi[1]; ++j)
-            for (int i = in.lo[0]; i <= in.hi[0]; ++i)
-                for (int c = 0; c < nc; ++c) out[n++] = v(i, j, k, c);
-    return out;
-}
-
-} // namespace
 
 struct ParallelFieldFileWriter::Impl {
     fs::path path;
@@ -124,12 +59,12 @@ void ParallelFieldFileWriter::writeField(const std::string& name, const Field<T>
     if (field.grid().cells() != m.grid.cells() || !(field.interior() == m.grid.local()))
         throw std::invalid_argument("ParallelFieldFileWriter: field '" + name + "' for " +
                                     m.path.string() + " is not this rank's slab of the grid");
-    const SlabLayout l = slabLayout(m.grid, field, componentMajor);
+    const detail::Layout l = detail::layoutOf(m.grid, field, componentMajor);
     std::vector<T> packed;
-    if (l.packed) packed = packInterior(field);
+    if (l.packed) packed = detail::pack(field);
     const h5::ElementType type = h5::elementType<T>();
     h5::Handle dataset = h5::createDataset(m.file.get(), m.ctx, name, type, l.fileDims);
-    h5::Handle fileSpace = h5::selectBlock(l.fileDims, l.fileStart, l.count);
+    h5::Handle fileSpace = h5::selectBlock(l.fileDims, l.fileStart, l.fileCount);
     h5::Handle memSpace = h5::selectBlock(l.memDims, l.memStart, l.memCount);
     h5::writeCollective(dataset.get(), m.ctx, name, type.memory, memSpace.get(), fileSpace.get(),
                         l.packed ? static_cast<const void*>(packed.data())
