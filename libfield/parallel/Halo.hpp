@@ -25,6 +25,19 @@ struct GhostLayout {
 };
 void exchangeGhostPlanes(const GhostLayout& layout, const Grid& grid,
                          const SlabDecomposition& slabs, const Communicator& comm);
+// The reverse exchange behind addGhostsToOwners: each ghost z-plane goes to the rank owning the
+// plane it images, which adds it (`add(target, source, count)`, elements of the field's type)
+// into that plane; the ghost planes sent are zeroed.
+using AddElements = void (*)(std::byte* target, const std::byte* source, std::size_t count);
+void addGhostPlanesToOwners(const GhostLayout& layout, const Grid& grid,
+                            const SlabDecomposition& slabs, const Communicator& comm,
+                            AddElements add);
+template <class T>
+void addElements(std::byte* target, const std::byte* source, std::size_t count) {
+    T* t = reinterpret_cast<T*>(target);
+    const T* s = reinterpret_cast<const T*>(source);
+    for (std::size_t n = 0; n < count; ++n) t[n] += s[n];
+}
 } // namespace detail
 
 template <class T>
@@ -52,6 +65,40 @@ void fillGhosts(Field<T>& f, const SlabDecomposition& slabs, const Communicator&
     detail::exchangeGhostPlanes({reinterpret_cast<std::byte*>(f.data()), sizeof(T), in, all,
                                  f.components(), f.componentSize()},
                                 g, slabs, comm);
+}
+
+// The adjoint of fillGhosts, for scatters (particle-to-grid) into a slab field with ghosts: each
+// ghost cell's value is added into the cell it images and the ghost is zeroed. z ghost planes
+// first (sent to the rank owning the plane, across periodic z faces too; planes of the rank's
+// own slab are added locally), then the x and y ghosts of the owned planes fold into them, the
+// reverse order of fillGhosts. Ghosts across non-periodic faces are left untouched (the
+// boundary rule's). Additions happen in a fixed order, so the result depends on the rank count
+// only; on one rank it is the serial periodic fold.
+template <class T>
+void addGhostsToOwners(Field<T>& f, const SlabDecomposition& slabs, const Communicator& comm) {
+    if (f.ghosts() == 0) return;
+    const Grid& g = f.grid();
+    const Box in = f.interior();
+    const Box all = f.allocated();
+    detail::addGhostPlanesToOwners({reinterpret_cast<std::byte*>(f.data()), sizeof(T), in, all,
+                                    f.components(), f.componentSize()},
+                                   g, slabs, comm, &detail::addElements<T>);
+    auto v = f.view();
+    for (int a = 1; a >= 0; --a) { // y then x: fillGhosts's x-then-y reversed
+        if (!g.periodic(a)) continue;
+        const int n = g.cells(a);
+        for (int c = 0; c < f.components(); ++c)
+            for (int k = in.lo[2]; k <= in.hi[2]; ++k)
+                for (int j = all.lo[1]; j <= all.hi[1]; ++j)
+                    for (int i = all.lo[0]; i <= all.hi[0]; ++i) {
+                        Index3 idx{i, j, k};
+                        if (idx[a] >= in.lo[a] && idx[a] <= in.hi[a]) continue;
+                        Index3 dst = idx;
+                        dst[a] = ((idx[a] % n) + n) % n;
+                        v(dst[0], dst[1], dst[2], c) += v(i, j, k, c);
+                        v(i, j, k, c) = T(0);
+                    }
+    }
 }
 
 // A copy of f's interior with `ghosts` ghost cells, filled by fillGhosts: for stencils that read

@@ -9,6 +9,7 @@
 #include "core/Error.hpp"
 #include "core/Field.hpp"
 #include "parallel/Halo.hpp"
+#include "parallel/ParticleMigration.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "parallel/StopFlag.hpp"
 #include "run/Signals.hpp"
@@ -162,6 +163,135 @@ TEST(Halo, GhostsWiderThanASlabComeFromFartherRanks) {
 TEST(Halo, WallGhostPlanesAreLeftToTheBoundaryCondition) {
     expectSerialGhosts(wallsInZ({4, 3, 8}), 2, 1);
     expectSerialGhosts(wallsInZ({3, 3, 5}), 1, 2);
+}
+
+namespace {
+
+// A particle-to-grid scatter with a (2 reach + 1)³ footprint of integer weights, done serially
+// on the whole grid (indices wrapped on periodic axes, clipped at walls) and on the slabs (each
+// rank scatters the particles of its planes into a field with `reach` ghosts, then
+// addGhostsToOwners). Integer values make every sum exact, so the slab result must equal the
+// serial one bit for bit whatever the order of additions.
+void expectSerialScatter(const Grid& grid, int components, int reach, int ghosts) {
+    const auto& comm = world();
+    const parallel::SlabDecomposition slabs(grid, comm);
+    const Index3 n = grid.cells();
+    Field<double> serial(grid, components, 0);
+    Field<double> slab(slabs.localGrid(), components, ghosts);
+    serial.fill(0.0);
+    slab.fill(0.0);
+    constexpr double sentinel = -7.0; // in the ghosts beyond walls: must stay there
+    const Box all = slab.allocated();
+    for (int c = 0; c < components; ++c)
+        for (int k = all.lo[2]; k <= all.hi[2]; ++k)
+            for (int j = all.lo[1]; j <= all.hi[1]; ++j)
+                for (int i = all.lo[0]; i <= all.hi[0]; ++i)
+                    if (!grid.periodic(2) && (k < 0 || k >= n[2])) slab(i, j, k, c) = sentinel;
+    auto wrap = [&](int a, int i) { return ((i % n[a]) + n[a]) % n[a]; };
+    for (int k = 0; k < n[2]; ++k) // one particle per cell, weights by offset and cell
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i)
+                for (int dz = -reach; dz <= reach; ++dz)
+                    for (int dy = -reach; dy <= reach; ++dy)
+                        for (int dx = -reach; dx <= reach; ++dx) {
+                            if (!grid.periodic(2) && (k + dz < 0 || k + dz >= n[2])) continue;
+                            for (int c = 0; c < components; ++c) {
+                                const double w = 1 + (i + 2 * j + 3 * k + 5 * c) % 7 +
+                                                 (dx + 3 * dy + 9 * dz + 40);
+                                serial(wrap(0, i + dx), wrap(1, j + dy),
+                                       grid.periodic(2) ? wrap(2, k + dz) : k + dz, c) += w;
+                                if (slab.interior().contains(i, j, k))
+                                    slab(i + dx, j + dy, k + dz, c) += w;
+                            }
+                        }
+    parallel::addGhostsToOwners(slab, slabs, comm);
+    int wrong = 0;
+    for (int c = 0; c < components; ++c)
+        for (int k = all.lo[2]; k <= all.hi[2]; ++k)
+            for (int j = all.lo[1]; j <= all.hi[1]; ++j)
+                for (int i = all.lo[0]; i <= all.hi[0]; ++i) {
+                    double expected = 0.0; // ghosts end zeroed, wall ghosts keep the sentinel
+                    if (slab.interior().contains(i, j, k))
+                        expected = serial(i, j, k, c);
+                    else if (!grid.periodic(2) && (k < 0 || k >= n[2]))
+                        expected = sentinel;
+                    if (slab(i, j, k, c) != expected && wrong++ < 5)
+                        ADD_FAILURE()
+                            << "rank " << comm.rank() << " (" << i << "," << j << "," << k << ","
+                            << c << "): " << slab(i, j, k, c) << " != " << expected;
+                }
+    EXPECT_EQ(wrong, 0);
+}
+
+} // namespace
+
+TEST(Halo, AddGhostsToOwnersEqualsTheSerialPeriodicScatter) {
+    expectSerialScatter(periodicGrid({5, 4, 7}), 3, 2, 2);
+    expectSerialScatter(periodicGrid({4, 3, 9}), 1, 1, 2); // ghosts wider than the footprint
+}
+
+TEST(Halo, AddGhostsToOwnersReachesRanksBeyondTheNeighbour) {
+    expectSerialScatter(periodicGrid({3, 4, 6}), 2, 3, 3); // slabs of 2 or 3 planes, reach 3
+}
+
+TEST(Halo, AddGhostsToOwnersLeavesWallGhostsAlone) {
+    expectSerialScatter(wallsInZ({4, 3, 8}), 2, 2, 2);
+}
+
+TEST(ParticleMigration, EveryParticleEndsOnItsOwnerOnceInStableOrder) {
+    const auto& comm = world();
+    const Grid grid = periodicGrid({4, 4, 7});
+    const parallel::SlabDecomposition slabs(grid, comm);
+    ParticleSet p;
+    p.enableCirculation();
+    const int count = 40 + 3 * comm.rank(); // ranks hold different numbers
+    for (int q = 0; q < count; ++q) {
+        // Spread over the whole box, so particles leave for every rank; the id in mass.
+        const Vec3 x(0.9 * ((q * 7) % 10) / 10.0, 1.9 * ((q * 3) % 10) / 10.0,
+                     3.0 * ((q * 37 + 11 * comm.rank()) % 100) / 100.0);
+        const double id = 1000.0 * comm.rank() + q;
+        p.push_back(x, Vec3(id, -id, 2 * id), id);
+        for (int a = 0; a < 3; ++a) p.alpha[std::size_t(a)].back() = id + a;
+    }
+    std::size_t stayed = 0;
+    for (std::size_t q = 0; q < p.size(); ++q)
+        stayed += slabs.ownerOf(p.position(q)) == comm.rank();
+    const std::size_t left = parallel::migrateParticles(p, slabs, comm);
+    EXPECT_EQ(left + stayed, std::size_t(count));
+    EXPECT_EQ(comm.sum(std::int64_t(p.size())),
+              comm.sum(std::int64_t(count))); // none lost, none doubled (ids checked below)
+    double previous = -1.0;
+    int previousSource = comm.rank();
+    bool arrivals = false;
+    for (std::size_t q = 0; q < p.size(); ++q) {
+        EXPECT_EQ(slabs.ownerOf(p.position(q)), comm.rank());
+        const double id = p.mass[q];
+        EXPECT_EQ(p.v[0][q], id);
+        EXPECT_EQ(p.v[1][q], -id);
+        EXPECT_EQ(p.v[2][q], 2 * id);
+        for (int a = 0; a < 3; ++a) EXPECT_EQ(p.alpha[std::size_t(a)][q], id + a);
+        // Kept particles first in their order, then each source rank's in its order.
+        const int source = int(id / 1000.0);
+        if (q < stayed) {
+            EXPECT_EQ(source, comm.rank());
+            EXPECT_GT(id, previous);
+        } else {
+            EXPECT_NE(source, comm.rank());
+            if (arrivals && source == previousSource) {
+                EXPECT_GT(id, previous);
+            } else if (arrivals) {
+                EXPECT_GT(source, previousSource);
+            }
+            arrivals = true;
+        }
+        previous = id;
+        previousSource = source;
+    }
+    // Every id once over all ranks: the sum of ids is that of the particles made.
+    double made = 0.0, held = 0.0;
+    for (int q = 0; q < count; ++q) made += 1000.0 * comm.rank() + q;
+    for (double id : p.mass) held += id;
+    EXPECT_EQ(comm.sum(held), comm.sum(made));
 }
 
 // Last in this file: the process-wide stop flag stays set.
