@@ -48,6 +48,7 @@ FieldFileWriter::FieldFileWriter(const fs::path& path, const Grid& grid, const F
     impl_->ctx = {path.string(), false};
     impl_->grid = grid;
     impl_->file = h5::createFile(path);
+    beforeWrite(path); // the header attributes count as one write
     h5::writeMeta(impl_->file.get(), impl_->ctx, grid, meta);
 }
 

@@ -53,7 +53,6 @@ std::string threeValues(const double* v) {
 } // namespace
 
 void writeMeta(hid_t file, const Context& ctx, const Grid& grid, const FileMeta& meta) {
-    beforeWrite(ctx.file); // the header attributes count as one write
     const std::int32_t cells[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
     const double origin[3] = {grid.origin()[0], grid.origin()[1], grid.origin()[2]};
     const double spacing[3] = {grid.spacing(0), grid.spacing(1), grid.spacing(2)};

@@ -6,6 +6,7 @@
 #include "io/FieldFile.hpp"
 #include "io/FieldLayout.hpp"
 #include "io/ParallelHdf5.hpp"
+#include "io/WriteFault.hpp"
 
 namespace fieldkit::io {
 
@@ -17,6 +18,7 @@ struct ParallelFieldFileWriter::Impl {
     h5::Context ctx;
     Grid grid;
     h5::Handle file;
+    parallel::Communicator comm = parallel::Communicator::serial();
 };
 
 ParallelFieldFileWriter::ParallelFieldFileWriter(const fs::path& path, const Grid& grid,
@@ -30,7 +32,9 @@ ParallelFieldFileWriter::ParallelFieldFileWriter(const fs::path& path, const Gri
     }
     impl_->ctx = {path.string(), false};
     impl_->grid = grid;
+    impl_->comm = comm;
     impl_->file = h5::createParallelFile(path, comm);
+    beforeCollectiveWrite(path, comm); // the header attributes count as one write
     h5::writeMeta(impl_->file.get(), impl_->ctx, grid, meta);
 }
 
@@ -63,6 +67,7 @@ void ParallelFieldFileWriter::writeField(const std::string& name, const Field<T>
     std::vector<T> packed;
     if (l.packed) packed = detail::pack(field);
     const h5::ElementType type = h5::elementType<T>();
+    beforeCollectiveWrite(m.path, m.comm);
     h5::Handle dataset = h5::createDataset(m.file.get(), m.ctx, name, type, l.fileDims);
     h5::Handle fileSpace = h5::selectBlock(l.fileDims, l.fileStart, l.fileCount);
     h5::Handle memSpace = h5::selectBlock(l.memDims, l.memStart, l.memCount);
@@ -92,27 +97,32 @@ void ParallelFieldFileWriter::writeComponentMajor(const std::string& name,
 
 void ParallelFieldFileWriter::writeAttribute(const std::string& name, double value) {
     if (impl_->serial) return impl_->serial->writeAttribute(name, value);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {},
                        &value);
 }
 void ParallelFieldFileWriter::writeAttribute(const std::string& name, std::int64_t value) {
     if (impl_->serial) return impl_->serial->writeAttribute(name, value);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_STD_I64LE, H5T_NATIVE_INT64, {},
                        &value);
 }
 void ParallelFieldFileWriter::writeAttribute(const std::string& name, const std::string& value) {
     if (impl_->serial) return impl_->serial->writeAttribute(name, value);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeStringAttribute(impl_->file.get(), impl_->ctx, name, value);
 }
 void ParallelFieldFileWriter::writeAttribute(const std::string& name,
                                              const std::vector<double>& values) {
     if (impl_->serial) return impl_->serial->writeAttribute(name, values);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
                        {values.size()}, values.data());
 }
 void ParallelFieldFileWriter::writeAttribute(const std::string& name,
                                              const std::vector<std::uint64_t>& values) {
     if (impl_->serial) return impl_->serial->writeAttribute(name, values);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_STD_U64LE, H5T_NATIVE_UINT64,
                        {values.size()}, values.data());
 }

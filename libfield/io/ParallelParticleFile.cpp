@@ -6,6 +6,7 @@
 
 #include "io/ParallelHdf5.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/WriteFault.hpp"
 
 namespace fieldkit::io {
 
@@ -26,7 +27,8 @@ struct Rows {
 };
 
 void writeRows(hid_t file, const h5::Context& ctx, const std::string& name, const Rows& rows,
-               const h5::Dims& rowShape, const std::vector<double>& data) {
+               const h5::Dims& rowShape, const std::vector<double>& data,
+               const parallel::Communicator& comm) {
     h5::Dims dims{rows.total}, start{rows.offset}, count{rows.count};
     for (hsize_t d : rowShape) {
         dims.push_back(d);
@@ -36,6 +38,7 @@ void writeRows(hid_t file, const h5::Context& ctx, const std::string& name, cons
     const h5::ElementType type = h5::elementType<double>();
     h5::Handle dataset = h5::createDataset(file, ctx, name, type, dims, true);
     if (rows.total > 0) { // all ranks agree on the total, so all skip or all write
+        beforeCollectiveWrite(ctx.file, comm); // counted like the serial file's dataset write
         h5::Handle fileSpace = h5::selectBlock(dims, start, count);
         h5::Dims memDims = count;
         h5::Handle memSpace = h5::selectBlock(memDims, h5::Dims(count.size(), 0), count);
@@ -59,17 +62,18 @@ void writeParticlesCollective(const std::filesystem::path& path, const Grid& gri
                                     ": some ranks have alpha and some do not");
     const h5::Context ctx{path.string(), false};
     h5::Handle file = h5::createParallelFile(path, comm);
+    beforeCollectiveWrite(path, comm); // the header attributes count as one write
     h5::writeMeta(file.get(), ctx, grid, meta);
     const std::size_t n = particles.size();
     const Rows rows{hsize_t(comm.sum(std::int64_t(n))),
                     hsize_t(comm.exclusiveScan(std::int64_t(n))), hsize_t(n)};
-    writeRows(file.get(), ctx, "x", rows, {3}, interleave(particles.x, n));
-    writeRows(file.get(), ctx, "v", rows, {3}, interleave(particles.v, n));
-    writeRows(file.get(), ctx, "mass", rows, {}, particles.mass);
+    writeRows(file.get(), ctx, "x", rows, {3}, interleave(particles.x, n), comm);
+    writeRows(file.get(), ctx, "v", rows, {3}, interleave(particles.v, n), comm);
+    writeRows(file.get(), ctx, "mass", rows, {}, particles.mass, comm);
     if (particles.hasAffine())
-        writeRows(file.get(), ctx, "C", rows, {3, 3}, interleave(particles.C, n));
+        writeRows(file.get(), ctx, "C", rows, {3, 3}, interleave(particles.C, n), comm);
     if (particles.hasCirculation())
-        writeRows(file.get(), ctx, "alpha", rows, {3}, interleave(particles.alpha, n));
+        writeRows(file.get(), ctx, "alpha", rows, {3}, interleave(particles.alpha, n), comm);
     if (file.close() < 0) ctx.fail("cannot close HDF5 file");
 }
 

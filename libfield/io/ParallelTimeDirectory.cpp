@@ -1,26 +1,10 @@
 #include "io/ParallelTimeDirectory.hpp"
 
-#include "core/Error.hpp"
+#include "parallel/OnRoot.hpp"
 
 namespace fieldkit::io {
 
-namespace {
-
-// Runs `action` on rank 0 and turns its exception into the same RunError on every rank.
-template <class Action>
-void onRootThenShare(const parallel::Communicator& comm, Action&& action) {
-    std::string error;
-    if (comm.isRoot()) try {
-            action();
-        } catch (const std::exception& e) {
-            error = e.what();
-            if (error.empty()) error = "unknown error";
-        }
-    comm.broadcast(error);
-    if (!error.empty()) throw RunError(error);
-}
-
-} // namespace
+using parallel::onRootThenShare;
 
 ParallelTimeDirectory::ParallelTimeDirectory(const std::filesystem::path& caseDir, double time,
                                              int precision, const parallel::Communicator& comm)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/Hdf5.hpp"
+#include "io/WriteFault.hpp"
 
 namespace fieldkit::io {
 
@@ -72,6 +73,7 @@ void writeParticles(const fs::path& path, const Grid& grid, const FileMeta& meta
                     const ParticleSet& particles) {
     const h5::Context ctx{path.string(), false};
     h5::Handle file = h5::createFile(path);
+    beforeWrite(path); // the header attributes count as one write
     h5::writeMeta(file.get(), ctx, grid, meta);
     const std::size_t n = particles.size();
     const hsize_t rows = n;

@@ -38,4 +38,17 @@ void beforeWrite(const std::filesystem::path& target) {
     if (left == 1) throw RunError(target.string() + ": " + std::strerror(ENOSPC));
 }
 
+void beforeCollectiveWrite(const std::filesystem::path& target,
+                           const parallel::Communicator& comm) {
+    if (!comm.isParallel()) return beforeWrite(target);
+    std::string failure;
+    if (comm.isRoot()) try {
+            beforeWrite(target);
+        } catch (const RunError& e) {
+            failure = e.what();
+        }
+    comm.broadcast(failure);
+    if (!failure.empty()) throw RunError(failure);
+}
+
 } // namespace fieldkit::io

@@ -9,7 +9,14 @@
 // of writing, and the hook disarms itself. k <= 0 disarms it. Without a call, the environment
 // variable FIELDKIT_FAIL_WRITE=k (read once, at the first write) arms it the same way, which
 // lets an integration test make a solver binary fail its k-th write.
+//
+// In an MPI run rank 0 alone counts (it makes every write a serial run makes: CSV rows, commits,
+// and its part of each collective write), so FIELDKIT_FAIL_WRITE=k picks the same write on any
+// number of ranks. A collective write passes beforeCollectiveWrite, where every rank throws the
+// injected failure together, instead of rank 0 alone leaving the others in the collective call.
 #include <filesystem>
+
+#include "parallel/Communicator.hpp"
 
 namespace fieldkit::io {
 
@@ -17,5 +24,8 @@ void injectWriteFailure(int k);
 
 // The counting point: throws the injected failure for `target` when it is due.
 void beforeWrite(const std::filesystem::path& target);
+// The counting point of a collective write: all ranks call it; rank 0 counts, and a failure due
+// is thrown as the same RunError on every rank.
+void beforeCollectiveWrite(const std::filesystem::path& target, const parallel::Communicator& comm);
 
 } // namespace fieldkit::io

@@ -8,6 +8,7 @@
 #include "io/TimeDirectoryWriter.hpp"
 #include "io/TimeName.hpp"
 #include "output/XdmfIndex.hpp"
+#include "parallel/OnRoot.hpp"
 #include "parallel/StopFlag.hpp"
 #include "run/Signals.hpp"
 
@@ -76,7 +77,7 @@ void SolverRun::writeTime(const FileWriter& writeFiles) {
                                   comm_);
     writeFiles(dir.path(), metaNow());
     dir.commit();
-    if (comm_.isRoot()) writeXdmfIndex(case_->dir(), case_->grid());
+    parallel::onRootThenShare(comm_, [&] { writeXdmfIndex(case_->dir(), case_->grid()); });
 }
 
 bool SolverRun::stopRequested() {

@@ -11,3 +11,7 @@ foreach(script vortex3d_covector_parallel vortex3d_sigterm vortex3d_parallel_bad
                             ARGS ${MPIEXEC_EXECUTABLE})
   set_tests_properties(mpi_${script} PROPERTIES LABELS mpi PROCESSORS 2)
 endforeach()
+# Errors under mpirun: injected write failures and a blow-up end every rank with one line.
+fieldkit_integration_test(mpi_parallel_run_errors mpi/parallel_run_errors.sh TIMEOUT 300
+                          ARGS ${MPIEXEC_EXECUTABLE})
+set_tests_properties(mpi_parallel_run_errors PROPERTIES LABELS mpi PROCESSORS 2)
