@@ -59,6 +59,10 @@ struct BoundaryLinks {
     std::vector<SolidLink> solids;
     std::vector<PressureLink> outlets;
     std::vector<RowSpan> spans; // the fluid nodes, row by row
+    // On a slab of a parallel run (PopulationHalo.hpp): the slots whose values stream across
+    // the slab's lower [0] and upper [1] z face to the neighbour rank, and the slots where the
+    // values from that neighbour go, both in the order (j, i, q) of the sending plane.
+    std::array<std::vector<std::int64_t>, 2> haloSend, haloReceive;
 };
 
 // Which sweep the links follow: a push (two-lattice step, AA odd step), after which the kernel's
@@ -68,9 +72,26 @@ struct BoundaryLinks {
 // conditions, with from and to exchanged (periodic links: copied to the ghost beside the image).
 enum class LinkStep { afterPush, afterLocal };
 
-// solid: 1 where a node is an obstacle (nullptr: none).
+// Where the layout's nodes lie in the lattice: the whole of it (serial), or a rank's slab of
+// planes z0 .. z0 + layout.cells[2] − 1 whose z faces marked halo face other ranks' slabs (the
+// periodic z face too, with several ranks). A link across a halo face is neither a wall nor a
+// periodic copy but a halo slot, classified exactly as the serial link (wall if it also crosses
+// a non-periodic x or y face, solid if it ends on an obstacle), so the slabs give the serial
+// result bit for bit.
+struct SlabFrame {
+    Index3 cells{0, 0, 0}; // the whole lattice
+    int z0 = 0;
+    std::array<bool, 2> halo{false, false}; // below, above
+};
+
+// solid: 1 where a node is an obstacle (nullptr: none), indexed with the lattice's (global)
+// indices; on a slab with halo faces it must hold the planes across them as ghosts (unwrapped:
+// the plane above the last one of a periodic z axis at k = nz).
 BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
                                  const LatticeFaces& faces, const Field<std::uint8_t>* solid,
                                  LinkStep step = LinkStep::afterPush);
+BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
+                                 const LatticeFaces& faces, const Field<std::uint8_t>* solid,
+                                 LinkStep step, const SlabFrame& frame);
 
 } // namespace fieldkit::lbm

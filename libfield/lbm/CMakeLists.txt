@@ -1,1 +1,1 @@
-target_sources(field PRIVATE BoundaryLinks.cpp LatticeBoltzmann.cpp Layout.cpp Units.cpp)
+target_sources(field PRIVATE BoundaryLinks.cpp LatticeBoltzmann.cpp Layout.cpp PopulationHalo.cpp Units.cpp)

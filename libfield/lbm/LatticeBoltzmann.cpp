@@ -3,11 +3,16 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <optional>
 #include <utility>
 
 #include "core/Loop.hpp"
 #include "io/FieldFile.hpp"
+#include "io/ParallelFieldFile.hpp"
+#include "lbm/PopulationHalo.hpp"
 #include "lbm/StreamCollide.hpp"
+#include "parallel/Halo.hpp"
+#include "parallel/SlabDecomposition.hpp"
 
 namespace fieldkit::lbm {
 
@@ -47,18 +52,38 @@ struct AlignedBuffer {
     }
 };
 
+// The slab's planes as the layout's cells.
+Index3 slabCells(const Grid& grid) {
+    const Box& b = grid.local();
+    return {grid.cells(0), grid.cells(1), b.size(2)};
+}
+
+// Where a lattice lies: the whole grid, or a slab with halo faces towards its peers.
+SlabFrame frameOf(const Grid& grid, const HaloPeers& peers) {
+    return {grid.cells(), grid.local().lo[2], {peers.rank[0] >= 0, peers.rank[1] >= 0}};
+}
+
 template <class L, class T>
 class LatticeBoltzmannOf final : public LatticeBoltzmann {
 public:
+    // grid's local box is the slab (the whole grid serially); with a halo, solid holds the
+    // planes across the halo faces as ghosts.
     LatticeBoltzmannOf(const Grid& grid, const LatticeFaces& faces,
-                       const Field<std::uint8_t>* solid, const LbmSettings& settings)
-        : grid_(grid), settings_(settings), layout_(grid.cells(), sizeof(T)),
-          links_(buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid)),
+                       const Field<std::uint8_t>* solid, const LbmSettings& settings,
+                       std::unique_ptr<PopulationHalo> halo = nullptr)
+        : grid_(grid), settings_(settings), layout_(slabCells(grid), sizeof(T)),
+          z0_(grid.local().lo[2]), halo_(std::move(halo)),
+          links_(buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid, LinkStep::afterPush,
+                                    frameOf(grid, peers()))),
           a_(layout_.size(L::Q)), b_(inPlace() ? 0 : layout_.size(L::Q)), solid_(grid, 1) {
         if (inPlace())
-            localLinks_ =
-                buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid, LinkStep::afterLocal);
-        if (solid) std::copy(solid->data(), solid->data() + solid->size(), solid_.data());
+            localLinks_ = buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid,
+                                             LinkStep::afterLocal, frameOf(grid, peers()));
+        if (solid) {
+            const auto from = solid->view();
+            auto to = solid_.view();
+            loopSerial(grid.local(), [&](int i, int j, int k) { to(i, j, k) = from(i, j, k); });
+        }
         updateOffsets();
         forced_ = settings.g[0] != 0 || settings.g[1] != 0 || settings.g[2] != 0;
         if (settings.collision == CollisionModel::none) forced_ = false;
@@ -71,16 +96,23 @@ public:
     std::int64_t populationBytes() const override {
         return (inPlace() ? 1 : 2) * layout_.size(L::Q) * std::int64_t(sizeof(T));
     }
+    std::int64_t haloBytesPerStep() const override {
+        if (!halo_) return 0;
+        const BoundaryLinks& l = inPlace() ? localLinks_ : links_;
+        return std::int64_t(sizeof(T)) *
+               std::int64_t(l.haloSend[0].size() * (peers().rank[0] >= 0) +
+                            l.haloSend[1].size() * (peers().rank[1] >= 0));
+    }
 
     void initialiseEquilibrium(const ScalarField* rho, const VectorField& u) override {
         T* f = current();
-        forEachNode(grid_.global(), [&](int i, int j, int k) {
+        forEachNode(grid_.local(), [&](int i, int j, int k) {
             const bool fluid = isFluid(i, j, k);
             const double r = fluid && rho ? (*rho)(i, j, k) : 1.0;
             const double v[3] = {fluid ? u(i, j, k, 0) : 0.0, fluid ? u(i, j, k, 1) : 0.0,
                                  fluid ? u(i, j, k, 2) : 0.0};
             const double usq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-            const std::int64_t n = layout_.node(i, j, k);
+            const std::int64_t n = node(i, j, k);
             for (int q = 0; q < L::Q; ++q) f[offset_[q] + n] = T(equilibrium<L>(q, r, v, usq));
         });
     }
@@ -93,14 +125,17 @@ public:
             T* dst = other();
             sweep<Sweep::push>(src, dst);
             applyLinks(dst, links_);
+            if (halo_) halo_->exchange(dst, links_);
             currentIsA_ = !currentIsA_;
         } else if (evenNext_) {
             sweep<Sweep::aaEven>(src, src);
             applyLinks(src, localLinks_);
+            if (halo_) halo_->exchange(src, localLinks_);
             evenNext_ = false;
         } else {
             sweep<Sweep::aaOdd>(src, src);
             applyLinks(src, links_);
+            if (halo_) halo_->exchange(src, links_);
             evenNext_ = true;
         }
         updateOffsets();
@@ -112,7 +147,7 @@ public:
         const T* f = current();
         const double* g = gUsed();
         const double stressFactor = -(1.0 - 0.5 / settings_.relaxation.tau);
-        forEachNode(grid_.global(), [&](int i, int j, int k) {
+        forEachNode(grid_.local(), [&](int i, int j, int k) {
             if (!isFluid(i, j, k)) {
                 rho(i, j, k) = 0;
                 for (int a = 0; a < 3; ++a) u(i, j, k, a) = 0;
@@ -121,7 +156,7 @@ public:
                 return;
             }
             double fl[L::Q];
-            const std::int64_t n = layout_.node(i, j, k);
+            const std::int64_t n = node(i, j, k);
             for (int q = 0; q < L::Q; ++q) fl[q] = double(f[offset_[q] + n]);
             const NodeMoments m = nodeMoments<L>(fl, g);
             rho(i, j, k) = m.rho;
@@ -147,9 +182,9 @@ public:
 
     double totalMass() const override {
         const T* f = current();
-        return parallelSum(grid_.global(), [&](int i, int j, int k) {
+        return parallelSum(grid_.local(), [&](int i, int j, int k) {
             if (!isFluid(i, j, k)) return 0.0;
-            const std::int64_t n = layout_.node(i, j, k);
+            const std::int64_t n = node(i, j, k);
             double s = 0;
             for (int q = 0; q < L::Q; ++q) s += double(f[offset_[q] + n]);
             return s;
@@ -159,9 +194,9 @@ public:
     Vec3 totalMomentum() const override {
         const T* f = current();
         const double* g = gUsed();
-        return parallelSum(grid_.global(), [&](int i, int j, int k) -> Vec3 {
+        return parallelSum(grid_.local(), [&](int i, int j, int k) -> Vec3 {
             if (!isFluid(i, j, k)) return Vec3::Zero();
-            const std::int64_t n = layout_.node(i, j, k);
+            const std::int64_t n = node(i, j, k);
             Vec3 s = Vec3::Zero();
             double r = 0;
             for (int q = 0; q < L::Q; ++q) {
@@ -175,9 +210,9 @@ public:
 
     bool allFinite() const override {
         const T* f = current();
-        const double bad = parallelMax(grid_.global(), [&](int i, int j, int k) {
+        const double bad = parallelMax(grid_.local(), [&](int i, int j, int k) {
             if (!isFluid(i, j, k)) return 0.0;
-            const std::int64_t n = layout_.node(i, j, k);
+            const std::int64_t n = node(i, j, k);
             for (int q = 0; q < L::Q; ++q)
                 if (!std::isfinite(double(f[offset_[q] + n]))) return 1.0;
             return 0.0;
@@ -186,24 +221,32 @@ public:
     }
 
     double population(int q, int i, int j, int k) const override {
-        return double(current()[offset_[std::size_t(q)] + layout_.node(i, j, k)]);
+        return double(current()[offset_[std::size_t(q)] + node(i, j, k)]);
     }
     void setPopulation(int q, int i, int j, int k, double value) override {
-        current()[offset_[std::size_t(q)] + layout_.node(i, j, k)] = T(value);
+        current()[offset_[std::size_t(q)] + node(i, j, k)] = T(value);
     }
 
     void writePopulations(io::FieldFileWriter& file, const std::string& name) const override {
+        file.writeComponentMajor(name, populationField());
+    }
+    void writePopulations(io::ParallelFieldFileWriter& file,
+                          const std::string& name) const override {
+        file.writeComponentMajor(name, populationField());
+    }
+
+    Field<T> populationField() const {
         Field<T> out(grid_, L::Q);
         const T* f = current();
         auto v = out.view();
         // Solid nodes hold no populations, only what the link passes last put in their slots
         // (which differs between the streamings and is never read before it is written): 0.
-        forEachNode(grid_.global(), [&](int i, int j, int k) {
-            const std::int64_t n = layout_.node(i, j, k);
+        forEachNode(grid_.local(), [&](int i, int j, int k) {
+            const std::int64_t n = node(i, j, k);
             const bool fluid = isFluid(i, j, k);
             for (int q = 0; q < L::Q; ++q) v(i, j, k, q) = fluid ? f[offset_[q] + n] : T(0);
         });
-        file.writeComponentMajor(name, out);
+        return out;
     }
 
     void readPopulations(const io::FieldFileReader& file, const std::string& name) override {
@@ -211,13 +254,17 @@ public:
         file.readComponentMajor(name, in);
         T* f = current();
         const auto v = std::as_const(in).view();
-        forEachNode(grid_.global(), [&](int i, int j, int k) {
-            const std::int64_t n = layout_.node(i, j, k);
+        forEachNode(grid_.local(), [&](int i, int j, int k) {
+            const std::int64_t n = node(i, j, k);
             for (int q = 0; q < L::Q; ++q) f[offset_[q] + n] = v(i, j, k, q);
         });
     }
 
 private:
+    // Node index of (i, j, k) of the lattice in this slab's layout.
+    std::int64_t node(int i, int j, int k) const { return layout_.node(i, j, k - z0_); }
+    HaloPeers peers() const { return halo_ ? halo_->peers() : HaloPeers{}; }
+
     T* current() { return currentIsA_ ? a_.data.get() : b_.data.get(); }
     const T* current() const { return currentIsA_ ? a_.data.get() : b_.data.get(); }
     T* other() { return currentIsA_ ? b_.data.get() : a_.data.get(); }
@@ -264,6 +311,8 @@ private:
     Grid grid_;
     LbmSettings settings_;
     Layout layout_;
+    int z0_ = 0; // the slab's first plane
+    std::unique_ptr<PopulationHalo> halo_;
     BoundaryLinks links_;
     BoundaryLinks localLinks_; // in place: the links after an even (local) sweep
     AlignedBuffer<T> a_, b_;   // in place: a_ only
@@ -279,11 +328,12 @@ private:
 
 template <class L>
 std::unique_ptr<LatticeBoltzmann> createFor(const Grid& grid, const LatticeFaces& faces,
-                                            const Field<std::uint8_t>* solid,
-                                            const LbmSettings& s) {
+                                            const Field<std::uint8_t>* solid, const LbmSettings& s,
+                                            std::unique_ptr<PopulationHalo> halo = nullptr) {
     if (s.precision == Precision::float32)
-        return std::make_unique<LatticeBoltzmannOf<L, float>>(grid, faces, solid, s);
-    return std::make_unique<LatticeBoltzmannOf<L, double>>(grid, faces, solid, s);
+        return std::make_unique<LatticeBoltzmannOf<L, float>>(grid, faces, solid, s,
+                                                              std::move(halo));
+    return std::make_unique<LatticeBoltzmannOf<L, double>>(grid, faces, solid, s, std::move(halo));
 }
 
 } // namespace
@@ -295,6 +345,30 @@ std::unique_ptr<LatticeBoltzmann> LatticeBoltzmann::create(const Grid& grid,
     if (settings.lattice == LatticeType::D3Q27)
         return createFor<D3Q27>(grid, faces, solid, settings);
     return createFor<D3Q19>(grid, faces, solid, settings);
+}
+
+std::unique_ptr<LatticeBoltzmann> LatticeBoltzmann::create(const parallel::SlabDecomposition& slabs,
+                                                           const parallel::Communicator& comm,
+                                                           const LatticeFaces& faces,
+                                                           const Field<std::uint8_t>* solid,
+                                                           const LbmSettings& settings) {
+    const Grid& grid = slabs.localGrid();
+    if (slabs.ranks() == 1) return create(grid, faces, solid, settings);
+    // The ranks across the slab's z faces: the neighbour slabs, and across a periodic z axis
+    // the last and first ranks for each other.
+    const bool periodicZ = faces[4].kind == BoundaryKind::periodic;
+    const int r = slabs.rank(), n = slabs.ranks();
+    HaloPeers peers;
+    peers.rank[0] = r > 0 ? r - 1 : periodicZ ? n - 1 : -1;
+    peers.rank[1] = r < n - 1 ? r + 1 : periodicZ ? 0 : -1;
+    auto halo = std::make_unique<PopulationHalo>(comm, peers);
+    // The links across the slab faces need the obstacle planes beyond them.
+    std::optional<Field<std::uint8_t>> ghosted;
+    if (solid) ghosted.emplace(parallel::withGhosts(*solid, 1, slabs, comm));
+    const Field<std::uint8_t>* mask = ghosted ? &*ghosted : nullptr;
+    if (settings.lattice == LatticeType::D3Q27)
+        return createFor<D3Q27>(grid, faces, mask, settings, std::move(halo));
+    return createFor<D3Q19>(grid, faces, mask, settings, std::move(halo));
 }
 
 } // namespace fieldkit::lbm

@@ -21,7 +21,13 @@
 namespace fieldkit::io {
 class FieldFileWriter;
 class FieldFileReader;
+class ParallelFieldFileWriter;
 } // namespace fieldkit::io
+
+namespace fieldkit::parallel {
+class Communicator;
+class SlabDecomposition;
+} // namespace fieldkit::parallel
 
 namespace fieldkit::lbm {
 
@@ -44,6 +50,16 @@ public:
     // grid: cell counts (and the file grid of the populations); faces in lattice units;
     // solid: 1 on obstacle nodes (nullptr: none).
     static std::unique_ptr<LatticeBoltzmann> create(const Grid& grid, const LatticeFaces& faces,
+                                                    const Field<std::uint8_t>* solid,
+                                                    const LbmSettings& settings);
+    // This rank's slab of a parallel run (slabs.localGrid()); solid: its slab of the mask.
+    // The nodes and every accessor below use the lattice's (global) indices over the slab; the
+    // totals are this slab's. Each step ends with the population halo exchange with the ranks
+    // across the slab's z faces (PopulationHalo.hpp), so the populations are the serial
+    // run's bit for bit. With one rank it is create(grid, ...).
+    static std::unique_ptr<LatticeBoltzmann> create(const parallel::SlabDecomposition& slabs,
+                                                    const parallel::Communicator& comm,
+                                                    const LatticeFaces& faces,
                                                     const Field<std::uint8_t>* solid,
                                                     const LbmSettings& settings);
 
@@ -77,6 +93,10 @@ public:
     // either, since an in-place lattice's even and odd steps compute the same values.
     // Solid nodes are written as 0.
     virtual void writePopulations(io::FieldFileWriter& file, const std::string& name) const = 0;
+    virtual void writePopulations(io::ParallelFieldFileWriter& file,
+                                  const std::string& name) const = 0; // collective
+    // Bytes this rank sends to its neighbours per step (0 serially).
+    virtual std::int64_t haloBytesPerStep() const = 0;
     virtual void readPopulations(const io::FieldFileReader& file, const std::string& name) = 0;
 };
 

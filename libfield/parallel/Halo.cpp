@@ -3,6 +3,8 @@
 #include <cstring>
 #include <vector>
 
+#include "parallel/Traffic.hpp"
+
 namespace fieldkit::parallel::detail {
 
 namespace {
@@ -83,6 +85,7 @@ void exchangeGhostPlanes(const GhostLayout& l, const Grid& grid, const SlabDecom
         checkMpi(MPI_Isend(outbox[m].data(), int(t.messageBytes), MPI_BYTE, t.sends[m].to,
                            t.sends[m].tag, comm.comm(), &requests.back()),
                  "MPI_Isend (ghost planes)");
+        countSent(Traffic::halo, t.messageBytes);
     }
     for (const PlaneCopy& p : t.locals) // owned planes are never targets: order does not matter
         for (int c = 0; c < l.components; ++c)
@@ -119,6 +122,7 @@ void addGhostPlanesToOwners(const GhostLayout& l, const Grid& grid, const SlabDe
         checkMpi(MPI_Isend(outbox[m].data(), int(t.messageBytes), MPI_BYTE, t.receives[m].from,
                            t.receives[m].tag, comm.comm(), &requests.back()),
                  "MPI_Isend (ghost sums)");
+        countSent(Traffic::halo, t.messageBytes);
     }
     // Ghost planes are never sources, so local sums, sends and zeroing do not interfere.
     for (const PlaneCopy& p : t.locals)

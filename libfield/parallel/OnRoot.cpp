@@ -9,15 +9,20 @@ namespace fieldkit::parallel {
 
 void onRootThenShare(const Communicator& comm, const std::function<void()>& action) {
     if (!comm.isParallel()) return action();
-    std::string error;
+    std::string error, kind;
     if (comm.isRoot()) try {
             action();
-        } catch (const std::exception& e) {
+        } catch (const InputError& e) {
             error = e.what();
-            if (error.empty()) error = "unknown error";
+            kind = "input";
+        } catch (const std::exception& e) {
+            error = *e.what() ? e.what() : "unknown error";
+            kind = "run";
         }
+    comm.broadcast(kind);
     comm.broadcast(error);
-    if (!error.empty()) throw RunError(error);
+    if (kind == "input") throw InputError(error);
+    if (kind == "run") throw RunError(error);
 }
 
 } // namespace fieldkit::parallel

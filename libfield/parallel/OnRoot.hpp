@@ -8,7 +8,8 @@
 
 namespace fieldkit::parallel {
 
-// Collective. Runs `action` on rank 0; an exception there becomes RunError(what) on every rank.
+// Collective. Runs `action` on rank 0; an exception there is thrown on every rank: an
+// InputError as InputError, anything else as RunError(what).
 void onRootThenShare(const Communicator& comm, const std::function<void()>& action);
 
 } // namespace fieldkit::parallel

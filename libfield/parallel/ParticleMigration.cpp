@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "parallel/Traffic.hpp"
 
 namespace fieldkit::parallel {
 
@@ -79,6 +80,7 @@ std::size_t migrateParticles(ParticleSet& p, const SlabDecomposition& slabs,
                            inbox.data(), receiveValues.data(), receiveOffset.data(), MPI_DOUBLE,
                            comm.comm()),
              "MPI_Alltoallv (particles)");
+    countSent(Traffic::particles, outbox.size() * sizeof(double));
 
     p.resize(kept + receiving);
     for (std::size_t q = 0; q < receiving; ++q)

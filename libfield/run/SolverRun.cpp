@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "io/Csv.hpp"
 #include "io/ParallelTimeDirectory.hpp"
@@ -10,6 +11,7 @@
 #include "output/XdmfIndex.hpp"
 #include "parallel/OnRoot.hpp"
 #include "parallel/StopFlag.hpp"
+#include "parallel/Traffic.hpp"
 #include "run/Signals.hpp"
 
 namespace fieldkit {
@@ -53,6 +55,7 @@ SolverRun::SolverRun(const Case& c, std::string solver, Log& log,
 
 void SolverRun::startClock(double time, std::int64_t step) {
     clock_ = std::make_unique<TimeControl>(case_->control(), time, step);
+    startStep_ = step;
     if (comm_.isRoot()) progress_ = std::make_unique<ProgressBar>(time, case_->control().endTime);
 }
 
@@ -98,7 +101,35 @@ void SolverRun::reportStep(const std::string& summary, bool written) {
     if (progress_) progress_->update(clock_->time());
 }
 
+namespace {
+
+// "Communication per step and rank (mean/max over ranks): halo …, particles …, FFT
+// transposes …" for the kinds a run used; collective.
+std::string communicationSummary(const parallel::Communicator& comm, std::int64_t steps) {
+    const auto sent = parallel::bytesSent();
+    static const char* names[] = {"halo", "particles", "FFT transposes"};
+    std::ostringstream o;
+    o.precision(4);
+    o << "Communication per step and rank (mean / max over " << comm.size() << " ranks):";
+    bool any = false;
+    for (int k = 0; k < parallel::trafficKinds; ++k) {
+        const double perStep =
+            double(sent[std::size_t(k)]) / double(std::max<std::int64_t>(1, steps));
+        const double mean = comm.sum(perStep) / comm.size(), most = comm.max(perStep);
+        if (most == 0) continue;
+        o << (any ? "," : "") << " " << names[k] << " " << mean / 1024 << " / " << most / 1024
+          << " KiB";
+        any = true;
+    }
+    return any ? o.str() : std::string();
+}
+
+} // namespace
+
 void SolverRun::finish(const std::string& closing) {
+    const std::string communication = comm_.isParallel() && clock_
+                                          ? communicationSummary(comm_, clock_->step() - startStep_)
+                                          : std::string();
     if (!comm_.isRoot()) return;
     if (progress_) progress_->finish();
     // Serially the flag itself (as before: also a signal after the last step's check).
@@ -106,6 +137,7 @@ void SolverRun::finish(const std::string& closing) {
         log_->info("Stopped by signal: wrote time " +
                    io::timeName(clock_->time(), case_->control().timePrecision));
     if (!closing.empty()) log_->info(closing);
+    if (!communication.empty()) log_->info(communication);
     log_->executionTime();
     log_->end();
 }

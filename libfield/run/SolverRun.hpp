@@ -68,6 +68,7 @@ private:
     io::TimeEntry start_;
     bool restarted_ = false;
     std::unique_ptr<TimeControl> clock_;
+    std::int64_t startStep_ = 0;
     std::unique_ptr<ProgressBar> progress_;
 };
 

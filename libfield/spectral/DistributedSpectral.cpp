@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "parallel/OnRoot.hpp"
+#include "parallel/Traffic.hpp"
 #include "spectral/Fftw.hpp"
 #include "spectral/SpectralState.hpp" // timesI
 #include "spectral/Wavenumbers.hpp"
@@ -25,7 +27,11 @@ struct DistributedState {
     int nxc = 1;             // nx/2 + 1
     int planes = 0, z0 = 0;  // this rank's z-planes
     std::int64_t buffer = 0; // complex values per spectrum, scratch included
-    double scale = 1.0;      // 1/N
+    // Bytes one transform sends to other ranks. FFTW-MPI's 3D r2c without TRANSPOSED_OUT
+    // transposes twice: from z-slabs to y-slabs (keeping the rows of its own y block, local_ny
+    // of fftw_mpi_local_size_3d_transposed) and back.
+    std::uint64_t transposeBytes = 0;
+    double scale = 1.0; // 1/N
     Box slab;
     std::array<AxisWavenumbers, 3> axes;
     fftw::Buffer<double> real; // (planes, ny, 2 nxc), FFTW-MPI's padded in-place layout
@@ -55,10 +61,12 @@ struct DistributedState {
                 for (int i = 0; i < n[0]; ++i) dst[i] = v(i, j, z0 + k, c);
             }
         fftw_mpi_execute_dft_r2c(r2c.get(), real.get(), fftw::raw(out));
+        parallel::countSent(parallel::Traffic::transpose, transposeBytes);
     }
 
     void inverse(Complex* in, Field<double>& f, int c) {
         fftw_mpi_execute_dft_c2r(c2r.get(), fftw::raw(in), real.get());
+        parallel::countSent(parallel::Traffic::transpose, transposeBytes);
         auto v = f.view();
         const std::int64_t row = 2 * std::int64_t(nxc);
         for (int k = 0; k < planes; ++k)
@@ -92,26 +100,6 @@ namespace {
 using detail::Complex;
 using detail::timesI;
 
-// Runs `action` on rank 0 and rethrows its InputError or RunError on every rank.
-template <class Action>
-void onRootThenShare(const parallel::Communicator& comm, Action&& action) {
-    std::string error = "";
-    std::string kind = "";
-    if (comm.isRoot()) try {
-            action();
-        } catch (const InputError& e) {
-            error = e.what();
-            kind = "input";
-        } catch (const std::exception& e) {
-            error = e.what();
-            kind = "run";
-        }
-    comm.broadcast(kind);
-    comm.broadcast(error);
-    if (kind == "input") throw InputError(error);
-    if (kind == "run") throw RunError(error);
-}
-
 } // namespace
 
 DistributedSpectral::DistributedSpectral(const parallel::SlabDecomposition& slabs,
@@ -138,6 +126,12 @@ DistributedSpectral::DistributedSpectral(const parallel::SlabDecomposition& slab
         throw std::logic_error("DistributedSpectral: the slabs are not FFTW-MPI's layout");
     s.planes = int(planes);
     s.z0 = int(z0);
+    ptrdiff_t tPlanes = 0, tZ0 = 0, yRows = 0, y0 = 0;
+    fftw_mpi_local_size_3d_transposed(s.n[2], s.n[1], s.nxc, comm.comm(), &tPlanes, &tZ0, &yRows,
+                                      &y0);
+    s.transposeBytes = sizeof(Complex) * std::uint64_t(s.nxc) *
+                       (std::uint64_t(planes) * std::uint64_t(s.n[1] - yRows) +
+                        std::uint64_t(yRows) * std::uint64_t(s.n[2] - planes));
     s.buffer = std::int64_t(alloc);
     s.axes = {axisWavenumbers(s.n[0], grid.length()[0], s.nxc),
               axisWavenumbers(s.n[1], grid.length()[1], s.n[1]),
@@ -149,7 +143,7 @@ DistributedSpectral::DistributedSpectral(const parallel::SlabDecomposition& slab
     const unsigned rigour = planner == FftPlanner::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
     auto lock = fftw::plannerLock();
     std::optional<std::string> wisdom;
-    onRootThenShare(comm, [&] {
+    parallel::onRootThenShare(comm, [&] {
         if (!wisdomFile.empty()) wisdom = fftw::importWisdomFile(wisdomFile);
     });
     fftw_mpi_broadcast_wisdom(comm.comm()); // every rank plans from rank 0's wisdom
@@ -161,7 +155,7 @@ DistributedSpectral::DistributedSpectral(const parallel::SlabDecomposition& slab
     if (!comm.allTrue(s.r2c && s.c2r))
         throw RunError("DistributedSpectral: FFTW-MPI could not plan the transforms");
     fftw_mpi_gather_wisdom(comm.comm());
-    onRootThenShare(comm, [&] {
+    parallel::onRootThenShare(comm, [&] {
         if (!wisdomFile.empty()) fftw::exportWisdomFile(wisdomFile, wisdom);
     });
 }

@@ -2,8 +2,12 @@
 
 #include <cmath>
 
+#include <limits>
+#include <optional>
+
 #include "core/Loop.hpp"
 #include "io/FieldFile.hpp"
+#include "io/ParallelFieldFile.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -16,12 +20,31 @@ std::string precisionName(const Setup& s) {
     return s.lattice.precision == lbm::Precision::float32 ? "float" : "double";
 }
 
-void checkFinite(const Field<double>& f, const std::filesystem::path& file,
-                 const std::string& name) {
+void checkFinite(const Field<double>& f, const std::filesystem::path& file, const std::string& name,
+                 const parallel::Communicator& comm) {
+    bool bad = false;
+    for (std::int64_t n = 0; n < f.size() && !bad; ++n) bad = !std::isfinite(f.data()[n]);
+    if (comm.anyTrue(bad))
+        throw InputError(file.string() + ": dataset '" + name +
+                         "' holds a non-finite value; expected finite numbers");
+}
+
+// The first value of the slab failing `ok` (NaN: none), combined over the ranks as the smallest
+// (largest: `largest`) one, so that every rank names the same value; nullopt when all pass.
+template <class T, class Ok>
+std::optional<double> firstFailing(const Field<T>& f, Ok ok, const parallel::Communicator& comm,
+                                   bool largest) {
+    double value = std::numeric_limits<double>::quiet_NaN();
     for (std::int64_t n = 0; n < f.size(); ++n)
-        if (!std::isfinite(f.data()[n]))
-            throw InputError(file.string() + ": dataset '" + name +
-                             "' holds a non-finite value; expected finite numbers");
+        if (!ok(f.data()[n])) {
+            value = double(f.data()[n]);
+            break;
+        }
+    if (!comm.anyTrue(!std::isnan(value))) return std::nullopt;
+    const double none = largest ? -std::numeric_limits<double>::infinity()
+                                : std::numeric_limits<double>::infinity();
+    const double mine = std::isnan(value) ? none : value;
+    return largest ? comm.max(mine) : comm.min(mine);
 }
 
 // A restart must continue the run that wrote the populations.
@@ -48,24 +71,23 @@ std::filesystem::path fieldsFile(const io::TimeEntry& start) {
     return path;
 }
 
-bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::uint8_t>& solid) {
+bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::uint8_t>& solid,
+               const parallel::Communicator& comm) {
     solid = Field<std::uint8_t>(g, 1, 0, "solid");
     const io::FieldFileReader in(fields, g);
     if (!in.has("solid")) return false;
     in.read("solid", solid);
+    if (const auto bad = firstFailing(
+            solid, [](std::uint8_t v) { return v <= 1; }, comm, true))
+        throw InputError(fields.string() + ": dataset 'solid' holds " + std::to_string(int(*bad)) +
+                         "; expected 0 (fluid) or 1 (solid)");
     bool any = false;
-    for (std::int64_t n = 0; n < solid.size(); ++n) {
-        if (solid.data()[n] > 1)
-            throw InputError(fields.string() + ": dataset 'solid' holds " +
-                             std::to_string(int(solid.data()[n])) +
-                             "; expected 0 (fluid) or 1 (solid)");
-        any = any || solid.data()[n] == 1;
-    }
-    return any;
+    for (std::int64_t n = 0; n < solid.size(); ++n) any = any || solid.data()[n] == 1;
+    return comm.anyTrue(any);
 }
 
 Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup& s,
-                lbm::LatticeBoltzmann& lbm) {
+                lbm::LatticeBoltzmann& lbm, const parallel::Communicator& comm) {
     const io::FieldFileReader in(fields, g);
     Start start;
     start.time = in.meta().time;
@@ -73,43 +95,43 @@ Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup&
     if (in.has("f")) {
         checkPopulationsMatch(in, s);
         lbm.readPopulations(in, "f");
-        if (!lbm.allFinite())
+        if (comm.anyTrue(!lbm.allFinite()))
             throw InputError(fields.string() + ": dataset 'f' holds a non-finite value");
         start.fromPopulations = true;
         ScalarField rho = makeScalarField(g);
         VectorField U = makeVectorField(g);
         physicalFields(lbm, s.units, rho, U, nullptr);
-        start.fastestSpeed = parallelMax(g.global(), [&](int i, int j, int k) {
+        start.fastestSpeed = comm.max(parallelMax(g.local(), [&](int i, int j, int k) {
             return std::sqrt(U(i, j, k, 0) * U(i, j, k, 0) + U(i, j, k, 1) * U(i, j, k, 1) +
                              U(i, j, k, 2) * U(i, j, k, 2));
-        });
+        }));
         return start;
     }
     VectorField U = makeVectorField(g, "U");
     in.read("U", U);
-    checkFinite(U, fields, "U");
+    checkFinite(U, fields, "U", comm);
     ScalarField rho = makeScalarField(g, "rho");
     const bool hasRho = in.has("rho"), hasP = in.has("p");
     if (hasRho) {
         in.read("rho", rho);
-        checkFinite(rho, fields, "rho");
-        for (std::int64_t n = 0; n < rho.size(); ++n) {
-            if (!(rho.data()[n] > 0))
-                throw InputError(fields.string() + ": dataset 'rho' holds " +
-                                 std::to_string(rho.data()[n]) + "; expected densities > 0");
+        checkFinite(rho, fields, "rho", comm);
+        if (const auto bad = firstFailing(
+                rho, [](double v) { return v > 0; }, comm, false))
+            throw InputError(fields.string() + ": dataset 'rho' holds " + std::to_string(*bad) +
+                             "; expected densities > 0");
+        for (std::int64_t n = 0; n < rho.size(); ++n)
             rho.data()[n] = s.units.densityToLattice(rho.data()[n]);
-        }
     } else if (hasP) {
         in.read("p", rho);
-        checkFinite(rho, fields, "p");
+        checkFinite(rho, fields, "p", comm);
         for (std::int64_t n = 0; n < rho.size(); ++n)
             rho.data()[n] = s.units.densityFromPressure(rho.data()[n]);
     }
-    start.fastestSpeed = parallelMax(g.global(), [&](int i, int j, int k) {
+    start.fastestSpeed = comm.max(parallelMax(g.local(), [&](int i, int j, int k) {
         if (!lbm.isFluid(i, j, k)) return 0.0;
         return std::sqrt(U(i, j, k, 0) * U(i, j, k, 0) + U(i, j, k, 1) * U(i, j, k, 1) +
                          U(i, j, k, 2) * U(i, j, k, 2));
-    });
+    }));
     for (std::int64_t n = 0; n < U.size(); ++n)
         U.data()[n] = s.units.velocityToLattice(U.data()[n]);
     lbm.initialiseEquilibrium(hasRho || hasP ? &rho : nullptr, U);
@@ -129,13 +151,13 @@ void physicalFields(const lbm::LatticeBoltzmann& lbm, const lbm::Units& units, S
 
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Grid& g,
                     const Setup& s, const lbm::LatticeBoltzmann& lbm,
-                    const Field<std::uint8_t>* solid) {
+                    const Field<std::uint8_t>* solid, const parallel::Communicator& comm) {
     ScalarField rho = makeScalarField(g, "rho");
     VectorField U = makeVectorField(g, "U");
     Field<double> stress;
     if (s.writeStress) stress = Field<double>(g, 6, 0, "stress");
     physicalFields(lbm, s.units, rho, U, s.writeStress ? &stress : nullptr);
-    io::FieldFileWriter out(dir / "fields.h5", g, meta);
+    io::ParallelFieldFileWriter out(dir / "fields.h5", g, meta, comm);
     out.writeAttribute("lattice", latticeName(s));
     out.writeAttribute("precision", precisionName(s));
     out.writeAttribute("tau", s.units.tau());

@@ -3,12 +3,16 @@
 // solid (where obstacles exist) and the populations f (Q, nz, ny, nx) in storage precision with
 // the attributes lattice and precision, so a restart from any written time continues
 // bit-identically. The start time may instead give U, and rho or p (setFields' output).
+// With -parallel each rank reads and writes its slab (g is SlabDecomposition::localGrid()): the
+// checks of the data are combined over the ranks, so every rank throws the same InputError,
+// and fields.h5 is written collectively with the serial run's datasets.
 #include <cstdint>
 #include <filesystem>
 
 #include "LbmSetup.hpp"
 #include "io/FileMeta.hpp"
 #include "io/TimeDirectories.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -20,10 +24,13 @@ struct Start {
 };
 
 std::filesystem::path fieldsFile(const io::TimeEntry& start);
-// The obstacle mask of the start time (all zero when the file has no `solid`); true if any.
-bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::uint8_t>& solid);
+// The obstacle mask of the start time (all zero when the file has no `solid`); true if any
+// (on any rank).
+bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::uint8_t>& solid,
+               const parallel::Communicator& comm = parallel::Communicator::serial());
 Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup& s,
-                lbm::LatticeBoltzmann& lbm);
+                lbm::LatticeBoltzmann& lbm,
+                const parallel::Communicator& comm = parallel::Communicator::serial());
 
 // The macroscopic fields in physical units (stress only when given).
 void physicalFields(const lbm::LatticeBoltzmann& lbm, const lbm::Units& units, ScalarField& rho,
@@ -31,6 +38,7 @@ void physicalFields(const lbm::LatticeBoltzmann& lbm, const lbm::Units& units, S
 
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Grid& g,
                     const Setup& s, const lbm::LatticeBoltzmann& lbm,
-                    const Field<std::uint8_t>* solid);
+                    const Field<std::uint8_t>* solid,
+                    const parallel::Communicator& comm = parallel::Communicator::serial());
 
 } // namespace fieldkit::lbm3d

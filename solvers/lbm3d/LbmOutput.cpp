@@ -4,6 +4,7 @@
 
 #include "LbmFiles.hpp"
 #include "core/Loop.hpp"
+#include "parallel/Halo.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -17,13 +18,19 @@ std::vector<std::string> forceColumns(const Setup& s) {
 
 } // namespace
 
-Output::Output(const Case& c, const Setup& s, bool obstacles)
-    : case_(&c), setup_(&s), diagnostics_(c.postProcessing() / "diagnostics.csv", c.grid(), false),
-      rho_(makeScalarField(c.grid(), "rho")), U_(makeVectorField(c.grid(), "U")) {
-    if (c.grid().fullyPeriodic())
-        spectral_ = std::make_unique<Spectral>(
-            c.grid(), c.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate,
-            c.fftwWisdomFile());
+Output::Output(const Case& c, const Setup& s, bool obstacles,
+               const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm)
+    : case_(&c), setup_(&s), slabs_(&slabs), comm_(comm),
+      rho_(makeScalarField(slabs.localGrid(), "rho")), U_(makeVectorField(slabs.localGrid(), "U")) {
+    const FftPlanner planner = c.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate;
+    if (c.grid().fullyPeriodic() && !comm.isParallel())
+        spectral_ = std::make_unique<Spectral>(c.grid(), planner, c.fftwWisdomFile());
+    else if (c.grid().fullyPeriodic())
+        slabSpectral_ = std::make_unique<DistributedSpectral>(slabs, comm, planner,
+                                                              mpiWisdomFile(c.fftwWisdomFile()));
+    if (!comm.isRoot()) return;
+    diagnostics_ =
+        std::make_unique<DiagnosticsCsv>(c.postProcessing() / "diagnostics.csv", c.grid(), false);
     if (obstacles)
         forces_ = std::make_unique<io::CsvWriter>(
             c.postProcessing() / "forces.csv", forceColumns(s),
@@ -32,17 +39,70 @@ Output::Output(const Case& c, const Setup& s, bool obstacles)
                 "U^2 A) with e the drag direction (inlet velocity, else g, else x)"});
 }
 
+Diagnostics Output::slabDiagnostics() {
+    const Grid& g = slabs_->localGrid();
+    VectorField omega(g, 3);
+    // Two ghost planes: the one-sided differences at a z wall reach two planes in, beyond a
+    // slab of one plane.
+    const VectorField U = parallel::withGhosts(U_, 2, *slabs_, comm_);
+    if (slabSpectral_)
+        slabSpectral_->curl(U_, omega);
+    else
+        centralCurl(U, omega);
+    const auto u = U_.view();
+    const auto rho = rho_.view();
+    const double density =
+        parallelSum(g.local(), [&](int i, int j, int k) { return rho(i, j, k); });
+    const double energy = parallelSum(g.local(), [&](int i, int j, int k) {
+        return 0.5 * rho(i, j, k) *
+               (u(i, j, k, 0) * u(i, j, k, 0) + u(i, j, k, 1) * u(i, j, k, 1) +
+                u(i, j, k, 2) * u(i, j, k, 2));
+    });
+    const double share = double(g.local().count()) / double(g.cellCount());
+    const Vec3 p = gridMomentum(U_, &rho_, 0);
+    const Vec3 l = gridAngularMomentum(U_, &rho_, 0);
+    double sums[10] = {density,
+                       energy,
+                       p[0],
+                       p[1],
+                       p[2],
+                       l[0],
+                       l[1],
+                       l[2],
+                       share * enstrophyOf(omega),
+                       share * helicityOf(U_, omega)};
+    comm_.sum(std::span<double>(sums));
+    Diagnostics d;
+    d.mass = g.cellVolume() * sums[0];
+    d.kineticEnergy = sums[1] / sums[0];
+    d.momentum = Vec3(sums[2], sums[3], sums[4]);
+    d.angularMomentum = Vec3(sums[5], sums[6], sums[7]);
+    d.enstrophy = sums[8];
+    d.helicity = sums[9];
+    d.dissipation = 2 * case_->physics().nu * d.enstrophy;
+    d.maxDivergence = comm_.max(maxCentralDivergence(U));
+    return d;
+}
+
 Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBoltzmann& lbm) {
     physicalFields(lbm, setup_->units, rho_, U_, nullptr);
-    DiagnosticsInput in;
-    in.grid = &case_->grid();
-    in.U = &U_;
-    in.rho = &rho_;
-    in.rho0 = case_->physics().rho;
-    in.nu = case_->physics().nu;
-    in.spectral = spectral_.get();
-    const Diagnostics d = computeDiagnostics(in);
-    const Vec3 force = setup_->units.forceToPhysical(lbm.obstacleForce());
+    Diagnostics d;
+    if (comm_.isParallel()) {
+        d = slabDiagnostics();
+    } else {
+        DiagnosticsInput in;
+        in.grid = &case_->grid();
+        in.U = &U_;
+        in.rho = &rho_;
+        in.rho0 = case_->physics().rho;
+        in.nu = case_->physics().nu;
+        in.spectral = spectral_.get();
+        d = computeDiagnostics(in);
+    }
+    const Vec3 lattice = lbm.obstacleForce();
+    double summed[3] = {lattice[0], lattice[1], lattice[2]};
+    if (comm_.isParallel()) comm_.sum(std::span<double>(summed));
+    const Vec3 force = setup_->units.forceToPhysical(Vec3(summed[0], summed[1], summed[2]));
     const std::string when =
         "step " + std::to_string(step) + " (time " + std::to_string(time) + ")";
     const std::string hint = "; the run is unstable (raise tau or lower the lattice velocity, i.e. "
@@ -56,13 +116,13 @@ Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBol
     if (!(d.mass > 0))
         throw RunError(when + ": total mass " + std::to_string(d.mass) + " is not positive" + hint);
     const auto rho = rho_.view(); // 0 on solid nodes, never negative on fluid ones
-    const double lowest =
-        -parallelMax(rho_.interior(), [&](int i, int j, int k) { return -rho(i, j, k); });
+    const double lowest = comm_.min(
+        -parallelMax(rho_.interior(), [&](int i, int j, int k) { return -rho(i, j, k); }));
     if (lowest < 0) throw RunError(when + ": negative density " + std::to_string(lowest) + hint);
     if (d.kineticEnergy > 0.5 * cs2)
         throw RunError(when + ": runaway kinetic energy " + std::to_string(d.kineticEnergy) +
                        " above c_s^2/2 = " + std::to_string(0.5 * cs2) + hint);
-    diagnostics_.write(time, d);
+    if (diagnostics_) diagnostics_->write(time, d);
     if (forces_) {
         std::vector<double> row{time, force[0], force[1], force[2]};
         if (setup_->referenceVelocity) {
@@ -76,7 +136,7 @@ Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBol
 }
 
 void Output::flush() {
-    diagnostics_.flush();
+    if (diagnostics_) diagnostics_->flush();
     if (forces_) forces_->flush();
 }
 

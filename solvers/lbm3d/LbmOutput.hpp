@@ -1,31 +1,44 @@
 #pragma once
 // lbm3d's postProcessing: diagnostics.csv (METHODS §6, from the physical rho and U) and
 // forces.csv (momentum exchange on the obstacles, physical units, and Cd when lbm3dDict gives a
-// reference velocity and area).
+// reference velocity and area). With -parallel the rows are sums over the ranks' slabs (equal
+// to the serial ones to round-off) and rank 0 writes the files.
 #include <memory>
 
 #include "LbmSetup.hpp"
 #include "diagnostics/DiagnosticsCsv.hpp"
 #include "io/Csv.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/SlabDecomposition.hpp"
+#include "spectral/DistributedSpectral.hpp"
 #include "spectral/Spectral.hpp"
 
 namespace fieldkit::lbm3d {
 
 class Output {
 public:
-    Output(const Case& c, const Setup& s, bool obstacles);
-    // Samples the state: a diagnostics row, and a forces row when there are obstacles.
-    // Throws RunError naming the step when a value is not finite, the mass is not positive or the
-    // mean speed exceeds the lattice speed of sound, or a density is negative (a blow-up).
+    // slabs: this rank's slab (serially the whole grid).
+    Output(const Case& c, const Setup& s, bool obstacles, const parallel::SlabDecomposition& slabs,
+           const parallel::Communicator& comm);
+    // Samples the state: a diagnostics row, and a forces row when there are obstacles
+    // (collective). Throws RunError naming the step, on every rank alike, when a value is not
+    // finite, the mass is not positive or the mean speed exceeds the lattice speed of sound, or
+    // a density is negative (a blow-up).
     Diagnostics sample(double time, std::int64_t step, const lbm::LatticeBoltzmann& lbm);
     void flush();
 
 private:
+    // METHODS §6 over the slabs: each rank's partial sums, one Communicator::sum.
+    Diagnostics slabDiagnostics();
+
     const Case* case_;
     const Setup* setup_;
-    std::unique_ptr<Spectral> spectral_; // curl on a fully periodic box
-    DiagnosticsCsv diagnostics_;
-    std::unique_ptr<io::CsvWriter> forces_;
+    const parallel::SlabDecomposition* slabs_;
+    parallel::Communicator comm_;
+    std::unique_ptr<Spectral> spectral_;                // curl on a fully periodic box
+    std::unique_ptr<DistributedSpectral> slabSpectral_; // the same with -parallel
+    std::unique_ptr<DiagnosticsCsv> diagnostics_;       // rank 0's
+    std::unique_ptr<io::CsvWriter> forces_;             // rank 0's
     ScalarField rho_;
     VectorField U_;
 };

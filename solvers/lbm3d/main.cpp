@@ -2,7 +2,9 @@
 // regularized or no collision. Each step: stream and collide fused (moments with ρu = Σ c f + F/2,
 // relaxation towards f^eq, Guo forcing), then the boundary links: periodic images, half-way
 // bounce-back on walls, lids and obstacles (with momentum exchange), velocity inlets and
-// pressure outlets.
+// pressure outlets. With -parallel under mpirun each rank steps its z slab and exchanges the
+// populations that stream across the slab faces with its neighbours (docs/SCALING.md): the
+// populations are the serial run's bit for bit.
 #include <chrono>
 #include <iostream>
 #include <omp.h>
@@ -13,8 +15,9 @@
 #include "LbmSetup.hpp"
 #include "case/CommandLine.hpp"
 #include "case/SolverDictionaries.hpp"
+#include "parallel/RankMain.hpp"
+#include "parallel/SlabDecomposition.hpp"
 #include "run/Main.hpp"
-#include "run/Signals.hpp"
 #include "run/SolverRun.hpp"
 
 using namespace fieldkit;
@@ -29,6 +32,7 @@ Application lbm3dApplication() {
                    "with walls, lids, inlets, outlets, obstacles and body forces.";
     app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
                         lbm3dDictSchema()};
+    app.acceptsParallel = true;
     return app;
 }
 
@@ -44,74 +48,89 @@ std::string describe(const Setup& s, double mach) {
     return o.str();
 }
 
+// The run on one process, or on this rank's z slab of a parallel run (comm from -parallel).
+int runLbm3d(const CommandLine& commandLine, const parallel::Communicator& comm) {
+    const Case lcase(commandLine, "lbm3d");
+    const Setup setup = readSetup(lcase);
+    const Grid& grid = lcase.grid();
+    const parallel::SlabDecomposition slabs(grid, comm); // serially the whole grid
+    const Grid& slab = slabs.localGrid();
+
+    Log log(parallel::rootOutput(comm));
+    log.header("lbm3d", commandLine.invocation, lcase.dir().string(), comm.size(),
+               omp_get_max_threads());
+    SolverRun run(lcase, "lbm3d", log, comm);
+
+    const auto fields = fieldsFile(run.start());
+    Field<std::uint8_t> solid;
+    const bool obstacles = readSolid(fields, slab, solid, comm);
+    auto lbm = lbm::LatticeBoltzmann::create(slabs, comm, setup.faces, obstacles ? &solid : nullptr,
+                                             setup.lattice);
+    const Start start = readStart(fields, slab, setup, *lbm, comm);
+    const MachCheck mach = checkMach(lcase, setup, start.fastestSpeed);
+
+    run.startClock(start.time, start.step);
+    run.clock() = TimeControl(setup.control, start.time, start.step);
+    log.info("Starting from time " + run.start().name +
+             (start.fromPopulations ? " (populations)" : " (equilibrium of U and rho)"));
+    log.info(describe(setup, mach.mach));
+    std::ostringstream memory;
+    memory << "Populations take " << double(lbm->populationBytes()) / (1 << 20) << " MiB";
+    if (comm.isParallel())
+        memory << " on rank 0; population halo " << lbm->haloBytesPerStep()
+               << " bytes sent per step by rank 0";
+    log.info(memory.str());
+    if (setup.tauGiven) log.info("tau from lbm3dDict fixes deltaT; controlDict deltaT is not used");
+    if (mach.warning) log.warning(*mach.warning);
+    log.info("");
+
+    Output output(lcase, setup, obstacles, slabs, comm);
+    Diagnostics d;
+    if (!run.restarted()) d = output.sample(run.clock().time(), run.clock().step(), *lbm);
+
+    const auto loopStart = std::chrono::steady_clock::now();
+    std::int64_t steps = 0;
+    while (run.clock().running()) {
+        lbm->step(); // stream, collide, boundaries, population halo
+        ++steps;
+        // Read the stop flag once (on every rank alike): a signal arriving later in the step is
+        // served by the next.
+        const bool stopping = run.stopRequested();
+        const bool writeNow = run.clock().advance(setup.control.deltaT) || stopping;
+        if (writeNow || run.clock().step() % setup.diagnosticsInterval == 0)
+            d = output.sample(run.clock().time(), run.clock().step(), *lbm);
+        if (writeNow) {
+            output.flush();
+            run.writeTime([&](const std::filesystem::path& dir, const io::FileMeta& meta) {
+                writeTimeFiles(dir, meta, slab, setup, *lbm, obstacles ? &solid : nullptr, comm);
+            });
+        }
+        std::ostringstream summary;
+        summary << "mass = " << d.mass << "  kineticEnergy = " << d.kineticEnergy
+                << "  maxDivergence = " << d.maxDivergence;
+        run.reportStep(summary.str(), writeNow);
+        if (stopping) break;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
+    std::ostringstream closing;
+    closing << "Throughput: " << steps << " steps of " << grid.cellCount() << " cells in "
+            << seconds << " s = "
+            << (seconds > 0 ? double(steps) * double(grid.cellCount()) / seconds / 1e6 : 0.0)
+            << " MLUPS (writes and diagnostics included";
+    if (comm.isParallel()) closing << "; all cells of " << comm.size() << " ranks";
+    closing << ")";
+    run.finish(closing.str());
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[]) {
     return runMain("lbm3d", [&] {
         const CommandLine commandLine = parseCommandLine(argc, argv, lbm3dApplication());
-        const Case lcase(commandLine, "lbm3d");
-        const Setup setup = readSetup(lcase);
-        const Grid& grid = lcase.grid();
-
-        Log log(std::cout);
-        log.header("lbm3d", commandLine.invocation, lcase.dir().string(), 1, omp_get_max_threads());
-        SolverRun run(lcase, "lbm3d", log);
-
-        const auto fields = fieldsFile(run.start());
-        Field<std::uint8_t> solid;
-        const bool obstacles = readSolid(fields, grid, solid);
-        auto lbm = lbm::LatticeBoltzmann::create(grid, setup.faces, obstacles ? &solid : nullptr,
-                                                 setup.lattice);
-        const Start start = readStart(fields, grid, setup, *lbm);
-        const MachCheck mach = checkMach(lcase, setup, start.fastestSpeed);
-
-        run.startClock(start.time, start.step);
-        run.clock() = TimeControl(setup.control, start.time, start.step);
-        log.info("Starting from time " + run.start().name +
-                 (start.fromPopulations ? " (populations)" : " (equilibrium of U and rho)"));
-        log.info(describe(setup, mach.mach));
-        std::ostringstream memory;
-        memory << "Populations take " << double(lbm->populationBytes()) / (1 << 20) << " MiB";
-        log.info(memory.str());
-        if (setup.tauGiven)
-            log.info("tau from lbm3dDict fixes deltaT; controlDict deltaT is not used");
-        if (mach.warning) log.warning(*mach.warning);
-        log.info("");
-
-        Output output(lcase, setup, obstacles);
-        Diagnostics d;
-        if (!run.restarted()) d = output.sample(run.clock().time(), run.clock().step(), *lbm);
-
-        const auto loopStart = std::chrono::steady_clock::now();
-        std::int64_t steps = 0;
-        while (run.clock().running()) {
-            lbm->step(); // stream, collide, boundaries
-            ++steps;
-            // Read the stop flag once: a signal arriving later in the step is served by the next.
-            const bool stopping = stopRequested();
-            const bool writeNow = run.clock().advance(setup.control.deltaT) || stopping;
-            if (writeNow || run.clock().step() % setup.diagnosticsInterval == 0)
-                d = output.sample(run.clock().time(), run.clock().step(), *lbm);
-            if (writeNow) {
-                output.flush();
-                run.writeTime([&](const std::filesystem::path& dir, const io::FileMeta& meta) {
-                    writeTimeFiles(dir, meta, grid, setup, *lbm, obstacles ? &solid : nullptr);
-                });
-            }
-            std::ostringstream summary;
-            summary << "mass = " << d.mass << "  kineticEnergy = " << d.kineticEnergy
-                    << "  maxDivergence = " << d.maxDivergence;
-            run.reportStep(summary.str(), writeNow);
-            if (stopping) break;
-        }
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
-        std::ostringstream closing;
-        closing << "Throughput: " << steps << " steps of " << grid.cellCount() << " cells in "
-                << seconds << " s = "
-                << (seconds > 0 ? double(steps) * double(grid.cellCount()) / seconds / 1e6 : 0.0)
-                << " MLUPS (writes and diagnostics included)";
-        run.finish(closing.str());
-        return 0;
+        const parallel::MpiSession mpi(argc, argv, commandLine.parallel);
+        return parallel::runOnRanks("lbm3d", mpi,
+                                    [&] { return runLbm3d(commandLine, mpi.communicator()); });
     });
 }

@@ -28,3 +28,22 @@ fieldkit_mpi_test(test_distributed_spectral)
 add_executable(copy_case_parallel copy_case_parallel.cpp)
 target_link_libraries(copy_case_parallel PRIVATE field)
 set_target_properties(copy_case_parallel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+# lbm3d with -parallel (issue 8; scripts in tests/integration/mpi): populations, rho, U and
+# stress bit-identical to the serial run on 1, 2 and 3 ranks, for both streamings; a run written
+# by 2 ranks restarted on 3.
+foreach(streaming twoLattice inPlace)
+  set(suffix "")
+  if(streaming STREQUAL "inPlace")
+    set(suffix "_inplace")
+  endif()
+  fieldkit_integration_test(mpi_lbm3d_parallel_bit_identical${suffix}
+                            ../integration/mpi/lbm3d_parallel_bit_identical.sh TIMEOUT 120
+                            ARGS ${MPIEXEC_EXECUTABLE} ${streaming})
+  fieldkit_integration_test(mpi_lbm3d_parallel_restart_2_to_3_ranks${suffix}
+                            ../integration/mpi/lbm3d_parallel_restart.sh TIMEOUT 120
+                            ARGS ${MPIEXEC_EXECUTABLE} ${streaming})
+  set_tests_properties(mpi_lbm3d_parallel_bit_identical${suffix}
+                       mpi_lbm3d_parallel_restart_2_to_3_ranks${suffix}
+                       PROPERTIES LABELS mpi PROCESSORS 2)
+endforeach()
