@@ -8,6 +8,8 @@
 // antisymmetric, so Σ α_p is conserved to round-off. For particles on the lattice (remeshing
 // every step) the quadrature error of the kernel's moments is about e^(−π² ε²/dx²) ≈ 5e-5.
 #include "core/Grid.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/SlabDecomposition.hpp"
 #include "vortex/VortexTransfer.hpp"
 
 namespace fieldkit::vortex {
@@ -15,5 +17,15 @@ namespace fieldkit::vortex {
 // rate[c][p] += the PSE term of particle p.
 void addPseRate(const PointArrays& x, const PointArrays& alpha, const Grid& grid, double nu,
                 PointArrays& rate);
+
+// addPseRate on the slabs of a parallel run (collective): x are this rank's points (the
+// particles of its slab, moved by a Runge-Kutta stage by less than pseMargin cells along z;
+// RunError, on every rank, for a point beyond). Every point of another rank within 4ε + pseMargin
+// cells of a slab along z is sent to that rank (the halo), so each rank's rates sum over the
+// neighbours the serial sum has, in another order (round-off).
+constexpr double pseMargin = 2.0;
+void addPseRateOnSlab(const PointArrays& x, const PointArrays& alpha, const Grid& grid, double nu,
+                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm,
+                      PointArrays& rate);
 
 } // namespace fieldkit::vortex

@@ -1,5 +1,7 @@
 #include "vortex/VicStep.hpp"
 
+#include "parallel/Halo.hpp"
+#include "parallel/ParticleMigration.hpp"
 #include "vortex/Pse.hpp"
 #include "vortex/VortexTransfer.hpp"
 
@@ -8,6 +10,49 @@ namespace fieldkit::vortex {
 namespace {
 
 SpectralFilter dealiasOnly(const Settings& settings) { return {settings.dealias, 0.0, 0.0}; }
+
+// The particle-grid transfers of the run: on the whole grid, or on this rank's slab of a
+// parallel run (spectral made on slabs), through ghost planes (vicGhostPlanes()), with the
+// particles handed to the rank of their slab after each step and a particle halo for PSE.
+// Every call is collective there.
+class Transfers {
+public:
+    explicit Transfers(const VortexSpectral& spectral)
+        : grid_(spectral.grid()), slabs_(spectral.slabs()), comm_(spectral.communicator()) {}
+
+    void spread(const ParticleSet& p, VectorField& omega) const {
+        if (!slabs_) return spreadVorticity(p, omega);
+        spreadVorticityOnSlab(p, vicGhostPlanes(), *slabs_, *comm_, omega);
+    }
+    void sampleVelocity(const VectorField& u, const PointArrays& x, PointArrays& v) const {
+        if (!slabs_) return sampleVector(u, InterpolationKernel::m4prime, x, v);
+        sampleVectorOnSlab(ghosted(u), InterpolationKernel::m4prime, x, v);
+    }
+    void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
+                                   const PointArrays& x, VelocitySamples& out) const {
+        if (!slabs_) return vortex::sampleVelocityAndGradient(u, gradU, x, out);
+        sampleVelocityAndGradientOnSlab(ghosted(u), ghosted(gradU), x, out);
+    }
+    // Positions wrapped into the box, then (parallel) each particle to its slab's rank.
+    void relocate(ParticleSet& p) const {
+        p.wrapPeriodic(grid_);
+        if (slabs_) parallel::migrateParticles(p, *slabs_, *comm_);
+    }
+    // PSE diffusion rates; on slabs with the halo of the other ranks' particles.
+    void addPse(const PointArrays& x, const PointArrays& alpha, double nu,
+                PointArrays& rate) const {
+        if (!slabs_) return addPseRate(x, alpha, grid_, nu, rate);
+        addPseRateOnSlab(x, alpha, grid_, nu, *slabs_, *comm_, rate);
+    }
+
+private:
+    Field<double> ghosted(const Field<double>& f) const {
+        return parallel::withGhosts(f, vicGhostPlanes(), *slabs_, *comm_);
+    }
+    Grid grid_;
+    const parallel::SlabDecomposition* slabs_;
+    const parallel::Communicator* comm_;
+};
 
 // dα/dt = ∇u α (classical stretching) from samples of ∇u at the particles.
 void stretchingRate(const VelocitySamples& smp, const PointArrays& alpha, PointArrays& rate) {
@@ -44,11 +89,12 @@ void combine(const PointArrays& base, const std::array<PointArrays, 4>& k,
 } // namespace
 
 void solveParticles(VicState& s, VortexSpectral& spectral, const Settings& settings) {
-    spreadVorticity(s.particles, s.spread);
+    const Transfers transfers(spectral);
+    transfers.spread(s.particles, s.spread);
     spectral.velocityFromVorticity(s.spread, dealiasOnly(settings), settings.meanVelocity, s.U,
                                    s.gradU);
     vorticityFromGradient(s.gradU, s.omega);
-    sampleVector(s.U, InterpolationKernel::m4prime, s.particles.x, s.particles.v);
+    transfers.sampleVelocity(s.U, s.particles.x, s.particles.v);
 }
 
 void particlesFromVorticity(VicState& s, VortexSpectral& spectral, const Settings& settings,
@@ -68,28 +114,29 @@ void vicStep(VicState& s, VortexSpectral& spectral, const Settings& settings, do
     stage.enableCirculation();
     VelocitySamples smp;
     const bool pse = settings.diffusion == Diffusion::pse && nu > 0;
+    const Transfers transfers(spectral);
     for (int st = 0; st < t.stages; ++st) {
         const ParticleSet* at = &p;
         if (st > 0) { // the stage's particles, spread and solved for their own velocity
             combine(p.x, kx, t.a[st], st, dt, stage.x);
             combine(p.alpha, ka, t.a[st], st, dt, stage.alpha);
             stage.mass.resize(p.size());
-            spreadVorticity(stage, s.spread);
+            transfers.spread(stage, s.spread);
             spectral.velocityFromVorticity(s.spread, dealiasOnly(settings), settings.meanVelocity,
                                            s.U, s.gradU);
             at = &stage;
         }
-        sampleVelocityAndGradient(s.U, s.gradU, at->x, smp);
+        transfers.sampleVelocityAndGradient(s.U, s.gradU, at->x, smp);
         kx[std::size_t(st)] = smp.u;
         stretchingRate(smp, at->alpha, ka[std::size_t(st)]);
-        if (pse) addPseRate(at->x, at->alpha, s.U.grid(), nu, ka[std::size_t(st)]);
+        if (pse) transfers.addPse(at->x, at->alpha, nu, ka[std::size_t(st)]);
     }
     combine(PointArrays(p.x), kx, t.b, t.stages, dt, p.x);
     combine(PointArrays(p.alpha), ka, t.b, t.stages, dt, p.alpha);
-    p.wrapPeriodic(s.U.grid());
+    transfers.relocate(p);
     s.timeSinceRemesh += dt;
     if (remesh) {
-        spreadVorticity(p, s.spread);
+        transfers.spread(p, s.spread);
         const double diffusionNu = settings.diffusion == Diffusion::spectral ? nu : 0.0;
         particlesFromVorticity(s, spectral, settings, s.spread, rho, diffusionNu,
                                s.timeSinceRemesh);

@@ -7,6 +7,15 @@
 // onto the grid, the grid vorticity is projected to be solenoidal, dealiased and (for spectral
 // diffusion) multiplied by exp(−ν k² τ), τ the time since the last remesh, and one particle per
 // cell restarts at each cell centre with α = ω ΔV.
+//
+// On the slabs of a parallel run (spectral made on a SlabDecomposition) each rank holds the
+// particles in its slab and steps them alike: spreading into a copy of the slab with ghost
+// planes whose sums go to the owning ranks, the FFT solve on slabs, sampling from ghost-filled
+// copies (vicGhostPlanes() planes: the Runge-Kutta stages move particles by less than 2 cells
+// along z, so a step's Courant number must be <= 1), and after the step (not between stages:
+// the stage rates stay with the particles that made them) each particle goes to the rank of its
+// slab. Remeshing puts one particle at each cell centre of the slab. PSE sums over the
+// particles of the other ranks within its reach too (addPseRateOnSlab's halo).
 #include "core/Field.hpp"
 #include "core/ParticleSet.hpp"
 #include "vortex/VortexSettings.hpp"

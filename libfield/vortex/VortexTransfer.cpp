@@ -8,6 +8,7 @@
 #include "core/Error.hpp"
 
 #include "core/Loop.hpp"
+#include "parallel/Halo.hpp"
 #include "particles/Gather.hpp"
 #include "particles/NodeBuffer.hpp"
 #include "particles/SlabPlan.hpp"
@@ -26,6 +27,66 @@ void requireWholeGrid(const Field<double>& f, int components, const char* what) 
         throw std::invalid_argument(std::string("vortex: ") + what + " must have " +
                                     std::to_string(components) + " components on the whole grid");
 }
+
+void requireSlab(const Field<double>& f, int components, const char* what) {
+    if (f.components() != components || !(f.interior() == f.grid().local()))
+        throw std::invalid_argument(std::string("vortex: ") + what + " must have " +
+                                    std::to_string(components) + " components on the slab");
+}
+
+void requireInside(int outside, int ghosts) {
+    if (outside > 0)
+        throw RunError("vortex3d -parallel: " + std::to_string(outside) +
+                       " points' kernel footprints reach beyond the " + std::to_string(ghosts) +
+                       " ghost planes of a slab; reduce maxCo or deltaT (Courant number <= 1)");
+}
+
+// A slab field's planes and ghost planes as one node buffer: plane k (global index, ghosts
+// included) at (k − first) nx ny, x and y within the grid (wrapped), z unwrapped.
+struct SlabPlanes {
+    int first = 0, last = 0;
+    Index3 n;
+    explicit SlabPlanes(const Field<double>& f)
+        : first(f.allocated().lo[2]), last(f.allocated().hi[2]), n(f.grid().cells()) {}
+
+    // f(i, j, k, node) over every node of the buffer, k global.
+    template <class F>
+    void forEachNode(F&& f) const {
+        const std::int64_t nxy = std::int64_t(n[0]) * n[1];
+#pragma omp parallel for schedule(static)
+        for (int k = first; k <= last; ++k)
+            for (int j = 0; j < n[1]; ++j)
+                for (int i = 0; i < n[0]; ++i)
+                    f(i, j, k, std::size_t((k - first) * nxy + std::int64_t(j) * n[0] + i));
+    }
+    // A buffer with each node zeroed, then set by set(i, j, k, value).
+    template <class V, class F>
+    NodeBuffer<V> buffer(F&& set) const {
+        NodeBuffer<V> b{std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(last - first + 1)};
+        forEachNode([&](int i, int j, int k, std::size_t q) {
+            b[q] = V{};
+            set(i, j, k, b[q]);
+        });
+        return b;
+    }
+    // The stencil of a point with its z entries unwrapped into the buffer; false when the
+    // footprint reaches beyond the ghost planes (or z is not finite).
+    template <class K>
+    bool stencil(const StencilGrid& g, const double (&x)[3], Stencil<K::width>& st) const {
+        computeStencil<K>(g, x, st);
+        const StencilAxis& z = g.axis[2];
+        const double s = (x[2] - z.origin) * z.invSpacing;
+        // Beyond these a footprint is outside anyway (NaN too); within, s + shift > 0, so
+        // K::base's truncation is a floor.
+        if (!(s > first - 2 && s < last + 2)) return false;
+        const int shift = 2 - first;
+        const int base = K::base(s + shift) - shift;
+        if (base < first || base + K::width - 1 > last) return false;
+        K::weights(s - 0.5 - base, st.w[2]);
+        for (int a = 0; a < K::width; ++a) st.node[2][a] = base + a - first;
+        return true;
+    }
+};
 
 void requireSameSize(const PointArrays& x) {
     if (x[1].size() != x[0].size() || x[2].size() != x[0].size())
@@ -147,57 +208,147 @@ int slabGhostPlanes(InterpolationKernel kernel) {
     return withInterpolationKernel(kernel, [](auto k) { return decltype(k)::width / 2 + 1; });
 }
 
+int vicGhostPlanes() { return M4PrimeKernel::width / 2 + 2; }
+
 void sampleVectorOnSlab(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
                         PointArrays& values) {
-    const Grid& grid = f.grid();
-    if (f.components() != 3 || !(f.interior() == grid.local()))
-        throw std::invalid_argument("vortex: the sampled field must have 3 components on the slab");
+    requireSlab(f, 3, "the sampled field");
     requireSameSize(x);
-    if (onCellCentres(grid, x)) {
+    if (onCellCentres(f.grid(), x)) {
         copyNodeValues(f, values);
         return;
     }
-    // The node buffer holds the slab and its ghost planes: plane k at (k − first) nx ny.
-    const Box all = f.allocated();
-    const int first = all.lo[2], last = all.hi[2];
+    const SlabPlanes planes(f);
     const auto v = f.view();
-    const NodeNumbering number(grid);
-    NodeBuffer4 nodes(std::size_t(number.nxy) * std::size_t(last - first + 1));
-    for (int k = first; k <= last; ++k)
-        for (int j = 0; j < grid.cells(1); ++j)
-            for (int i = 0; i < grid.cells(0); ++i)
-                nodes[std::size_t(number(i, j, k - first))] =
-                    Node4{v(i, j, k, 0), v(i, j, k, 1), v(i, j, k, 2), 0.0};
-    const StencilGrid g(grid);
-    const StencilAxis& z = g.axis[2];
+    const NodeBuffer4 nodes = planes.buffer<Node4>([&](int i, int j, int k, Node4& n) {
+        n = Node4{v(i, j, k, 0), v(i, j, k, 1), v(i, j, k, 2), 0.0};
+    });
+    const StencilGrid g(f.grid());
+    const NodeNumbering number(f.grid());
     const std::size_t np = x[0].size();
     for (auto& a : values) a.resize(np);
     int outside = 0;
     withInterpolationKernel(kernel, [&](auto kern) {
         using K = decltype(kern);
-        // z is not wrapped: the base of s + n (s ≥ −n, so K::base's truncation is a floor).
-        const int shift = z.n;
 #pragma omp parallel for schedule(static) reduction(+ : outside)
         for (std::size_t q = 0; q < np; ++q) {
             Stencil<K::width> st;
-            computeStencil<K>(g, {x[0][q], x[1][q], x[2][q]}, st);
-            const double s = (x[2][q] - z.origin) * z.invSpacing;
-            const int base = K::base(s + shift) - shift;
-            K::weights(s - 0.5 - base, st.w[2]);
-            if (base < first || base + K::width - 1 > last) {
+            if (!planes.stencil<K>(g, {x[0][q], x[1][q], x[2][q]}, st)) {
                 ++outside;
                 continue;
             }
-            for (int a = 0; a < K::width; ++a) st.node[2][a] = base + a - first;
             Node4 sum;
             gatherSum(nodes.data(), number, st, sum);
             for (int c = 0; c < 3; ++c) values[std::size_t(c)][q] = sum[c];
         }
     });
-    if (outside > 0)
-        throw RunError("vortex3d -parallel: " + std::to_string(outside) +
-                       " back-traced points reach beyond the " + std::to_string(f.ghosts()) +
-                       " ghost planes of a slab; reduce maxCo or deltaT (Courant number <= 1)");
+    requireInside(outside, f.ghosts());
+}
+
+void spreadVorticityOnSlab(const ParticleSet& p, int ghosts,
+                           const parallel::SlabDecomposition& slabs,
+                           const parallel::Communicator& comm, VectorField& omega) {
+    requireSlab(omega, 3, "omega");
+    if (!p.hasCirculation()) throw std::invalid_argument("spreadVorticity: particles lack alpha");
+    const Grid& grid = omega.grid();
+    const double invVolume = 1.0 / grid.cellVolume();
+    VectorField spread(grid, 3, ghosts, "omegaSpread"); // zero, ghosts included
+    const SlabPlanes planes(spread);
+    const NodeNumbering number(grid);
+    const Box cells = grid.local();
+    int outside = 0;
+    if (onCellCentres(grid, p.x)) { // just remeshed: the node values, as serially
+        const auto w = spread.view();
+        parallelFor(cells, [&](int i, int j, int k) {
+            const std::size_t q = std::size_t(number(i, j, k - cells.lo[2]));
+            for (int c = 0; c < 3; ++c) w(i, j, k, c) = p.alpha[std::size_t(c)][q] * invVolume;
+        });
+    } else {
+        // The serial scatter's race-free colouring (SlabPlan.hpp) holds on the slab's buffer
+        // too: its entries image distinct grid nodes for footprints of distinct nodes.
+        NodeBuffer4 acc = planes.buffer<Node4>([](int, int, int, Node4&) {});
+        const StencilGrid g(grid);
+        const SlabPlan plan = planSlabs(p, g);
+        constexpr int W = M4PrimeKernel::width;
+        for (int colour = 0; colour < 2; ++colour) {
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : outside)
+            for (int sl = colour; sl < plan.slabs; sl += 2)
+                for (std::size_t q = plan.begin[std::size_t(sl)];
+                     q < plan.begin[std::size_t(sl) + 1]; ++q) {
+                    const std::size_t i = plan.particle(q);
+                    Stencil<W> st;
+                    if (!planes.stencil<M4PrimeKernel>(g, {p.x[0][i], p.x[1][i], p.x[2][i]}, st)) {
+                        ++outside;
+                        continue;
+                    }
+                    const Node4 a =
+                        Node4{p.alpha[0][i], p.alpha[1][i], p.alpha[2][i], 0.0} * invVolume;
+                    for (int c = 0; c < W; ++c) {
+                        const std::int64_t oz = st.node[2][c] * number.nxy;
+                        for (int b = 0; b < W; ++b) {
+                            Node4* row = acc.data() + oz + st.node[1][b] * number.nx;
+                            const Node4 ayz = (st.w[2][c] * st.w[1][b]) * a;
+                            for (int e = 0; e < W; ++e) row[st.node[0][e]] += st.w[0][e] * ayz;
+                        }
+                    }
+                }
+        }
+        const auto w = spread.view();
+        planes.forEachNode([&](int i, int j, int k, std::size_t n) {
+            for (int c = 0; c < 3; ++c) w(i, j, k, c) = acc[n][c];
+        });
+    }
+    // Every rank takes part in the exchange, whichever path it took above.
+    outside = int(comm.sum(std::int64_t(outside)));
+    requireInside(outside, ghosts);
+    parallel::addGhostsToOwners(spread, slabs, comm);
+    const auto from = spread.view();
+    const auto to = omega.view();
+    parallelFor(cells, [&](int i, int j, int k) {
+        for (int c = 0; c < 3; ++c) to(i, j, k, c) = from(i, j, k, c);
+    });
+}
+
+void sampleVelocityAndGradientOnSlab(const VectorField& u, const GradientField& gradU,
+                                     const PointArrays& x, VelocitySamples& out) {
+    requireSlab(u, 3, "u");
+    requireSlab(gradU, 9, "gradU");
+    requireSameSize(x);
+    if (u.ghosts() != gradU.ghosts())
+        throw std::invalid_argument("vortex: u and gradU with different ghost widths");
+    const Grid& grid = u.grid();
+    if (onCellCentres(grid, x)) {
+        copyNodeValues(u, out.u);
+        copyNodeValues(gradU, out.grad);
+        return;
+    }
+    const SlabPlanes planes(u);
+    const auto uv = u.view();
+    const auto gv = gradU.view();
+    const NodeBuffer<Node16> nodes = planes.buffer<Node16>([&](int i, int j, int k, Node16& n) {
+        for (int c = 0; c < 3; ++c) n[c] = uv(i, j, k, c);
+        for (int c = 0; c < 9; ++c) n[3 + c] = gv(i, j, k, c);
+    });
+    const StencilGrid g(grid);
+    const NodeNumbering number(grid);
+    const std::size_t np = x[0].size();
+    for (auto& a : out.u) a.resize(np);
+    for (auto& a : out.grad) a.resize(np);
+    constexpr int W = M4PrimeKernel::width;
+    int outside = 0;
+#pragma omp parallel for schedule(static) reduction(+ : outside)
+    for (std::size_t q = 0; q < np; ++q) {
+        Stencil<W> st;
+        if (!planes.stencil<M4PrimeKernel>(g, {x[0][q], x[1][q], x[2][q]}, st)) {
+            ++outside;
+            continue;
+        }
+        Node16 s;
+        gatherSum(nodes.data(), number, st, s);
+        for (int c = 0; c < 3; ++c) out.u[std::size_t(c)][q] = s[c];
+        for (int c = 0; c < 9; ++c) out.grad[std::size_t(c)][q] = s[3 + c];
+    }
+    requireInside(outside, u.ghosts());
 }
 
 void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
@@ -238,17 +389,18 @@ void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
 }
 
 void particlesOnGrid(const VectorField& omega, const VectorField& u, double rho, ParticleSet& p) {
-    requireWholeGrid(omega, 3, "omega");
-    requireWholeGrid(u, 3, "u");
+    requireSlab(omega, 3, "omega"); // the slab of the whole grid serially
+    requireSlab(u, 3, "u");
     const Grid& grid = omega.grid();
     const NodeNumbering number(grid);
     const double volume = grid.cellVolume();
+    const Box cells = grid.local();
     if (!p.hasCirculation()) p.enableCirculation();
-    p.resize(std::size_t(grid.cellCount()));
+    p.resize(std::size_t(cells.count()));
     const auto w = omega.view();
     const auto uv = u.view();
-    parallelFor(grid.global(), [&](int i, int j, int k) {
-        const std::size_t q = std::size_t(number(i, j, k));
+    parallelFor(cells, [&](int i, int j, int k) {
+        const std::size_t q = std::size_t(number(i, j, k - cells.lo[2]));
         const Vec3 x = grid.cellCentre(i, j, k);
         for (int c = 0; c < 3; ++c) {
             p.x[std::size_t(c)][q] = x[c];

@@ -10,6 +10,8 @@
 
 #include "core/Field.hpp"
 #include "core/ParticleSet.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/SlabDecomposition.hpp"
 #include "vortex/InterpolationKernels.hpp"
 #include "vortex/VortexSpectral.hpp"
 
@@ -34,7 +36,7 @@ void sampleVector(const VectorField& f, InterpolationKernel kernel, const PointA
 // sampleVector on a slab of a parallel run: f holds the rank's z-planes and ghost planes filled
 // by parallel::fillGhosts; x and y wrap periodically, z does not (the ghost planes hold the
 // planes across the slab's faces, periodic ones included). Points are the rank's back-traces.
-// RunError when a point's stencil reaches beyond the ghost planes.
+// RunError when a point's stencil reaches beyond the ghost planes (never a wrong read).
 void sampleVectorOnSlab(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
                         PointArrays& values);
 // The ghost width sampleVectorOnSlab needs for back-traces of at most one cell's move along z
@@ -51,7 +53,28 @@ struct VelocitySamples {
 void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
                                const PointArrays& x, VelocitySamples& out);
 
-// One particle per cell at the cell centres, alpha = ω_i ΔV, mass = ρ ΔV, v = u_i.
+// The vortex-in-cell transfers on a slab of a parallel run. The rank's particles lie in its slab
+// at the start of a step; a Runge-Kutta stage moves them by less than 2 cells along z (twice the
+// Courant limit, room for the overshoot of the stage velocities), so a particle's s = z/dz lies
+// in (z0 − 2, z0 + planes + 2) and its M4' footprint floor(s − ½) − 1 ... floor(s − ½) + 2 in
+// planes z0 − 4 ... z0 + planes + 3: 4 ghost planes each side.
+int vicGhostPlanes();
+
+// spreadVorticity on the slab (collective): the particles are spread into a copy of the slab
+// with `ghosts` ghost planes (x and y wrapped, z not), the ghost planes are added to the planes
+// they image on the owning ranks (parallel::addGhostsToOwners), and omega (the slab, no ghosts)
+// is the result. RunError when a footprint reaches beyond the ghost planes.
+void spreadVorticityOnSlab(const ParticleSet& p, int ghosts,
+                           const parallel::SlabDecomposition& slabs,
+                           const parallel::Communicator& comm, VectorField& omega);
+
+// sampleVelocityAndGradient on the slab: u and gradU hold the rank's planes and the same number
+// of ghost planes filled by parallel::fillGhosts. RunError as in sampleVectorOnSlab.
+void sampleVelocityAndGradientOnSlab(const VectorField& u, const GradientField& gradU,
+                                     const PointArrays& x, VelocitySamples& out);
+
+// One particle per cell at the cell centres, alpha = ω_i ΔV, mass = ρ ΔV, v = u_i: over the
+// whole grid, or the rank's slab (fields on the slab), in node order (x fastest, then y, z).
 void particlesOnGrid(const VectorField& omega, const VectorField& u, double rho, ParticleSet& p);
 
 } // namespace fieldkit::vortex

@@ -5,6 +5,7 @@
 #include "core/Error.hpp"
 #include "io/FieldFile.hpp"
 #include "io/ParallelFieldFile.hpp"
+#include "io/ParallelParticleFile.hpp"
 #include "io/ParticleFile.hpp"
 
 namespace fieldkit::vortex3d {
@@ -76,13 +77,19 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
         s.vic = std::make_unique<VicState>(g);
         const auto particlesPath = start.path / "particles.h5";
         if (std::filesystem::exists(particlesPath)) {
-            ParticleSet p = io::readParticles(particlesPath, g);
+            // On slabs: the particles of this rank's slab, from a file of any rank count.
+            io::FileMeta particlesMeta;
+            ParticleSet p = comm ? io::readParticlesOfSlab(particlesPath, c.grid(),
+                                                           *spectral.slabs(), particlesMeta)
+                                 : io::readParticles(particlesPath, g);
             if (p.hasCirculation()) {
-                for (int a = 0; a < 3; ++a)
-                    for (double x : p.alpha[std::size_t(a)])
-                        if (!std::isfinite(x))
-                            throw InputError(particlesPath.string() +
-                                             ": dataset 'alpha' holds a non-finite value");
+                bool bad = false;
+                for (int a = 0; a < 3 && !bad; ++a)
+                    for (double x : p.alpha[std::size_t(a)]) bad = bad || !std::isfinite(x);
+                if (comm) bad = comm->anyTrue(bad);
+                if (bad)
+                    throw InputError(particlesPath.string() +
+                                     ": dataset 'alpha' holds a non-finite value");
                 s.vic->particles = std::move(p);
                 if (ours && fields.hasAttribute("timeSinceRemesh"))
                     s.vic->timeSinceRemesh = fields.attribute<double>("timeSinceRemesh");
@@ -138,7 +145,8 @@ void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, 
         fields.writeAttribute("timeSinceRemesh", s.vic->timeSinceRemesh);
     }
     fields.close();
-    if (s.vic) io::writeParticles(dir / "particles.h5", c.grid(), meta, s.vic->particles);
+    if (s.vic)
+        io::writeParticlesCollective(dir / "particles.h5", c.grid(), meta, s.vic->particles, comm);
 }
 
 } // namespace fieldkit::vortex3d

@@ -6,7 +6,7 @@ namespace fieldkit::vortex3d {
 
 using namespace fieldkit::vortex;
 
-Settings readSettings(const Case& c, const parallel::Communicator& comm) {
+Settings readSettings(const Case& c) {
     const Dictionary d = c.read(vortex3dDictSchema(), true);
     Settings s;
     s.method = d.get<std::string>("method") == "vic" ? Method::vic : Method::covector;
@@ -30,8 +30,6 @@ Settings readSettings(const Case& c, const parallel::Communicator& comm) {
         throw InputError((c.dir() / "system/meshDict").string() +
                          ": expected every face periodic (vortex3d solves for the velocity by "
                          "FFT on a periodic box)");
-    if (comm.isParallel() && s.method == Method::vic)
-        throw d.error("method", "covector (method = vic is not yet supported with -parallel)");
     return s;
 }
 

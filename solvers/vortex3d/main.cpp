@@ -3,7 +3,8 @@
 // for u and ∇u by FFT, move the particles and stretch their circulation; then remesh, with the
 // vorticity projected solenoidal, dealiased and diffused. Each step of covector: the backward
 // flow map, the pull-back u* = (∇Φ)ᵀ u(Φ), then the FFT projection with the viscous factor.
-// With -parallel under mpirun (covector only) each rank steps its z slab (docs/SCALING.md).
+// With -parallel under mpirun each rank steps its z slab (and, for vic, its particles), see
+// docs/SCALING.md.
 #include <cmath>
 #include <iostream>
 #include <omp.h>
@@ -88,7 +89,7 @@ void checkHealthy(const Diagnostics& d, double initialEnergy, std::int64_t step,
 // The run on one process, or on this rank's z slab of a parallel run (comm from -parallel).
 int runVortex3d(const CommandLine& commandLine, const parallel::Communicator& comm) {
     const Case vcase(commandLine, "vortex3d");
-    const Settings settings = readSettings(vcase, comm);
+    const Settings settings = readSettings(vcase);
     const Grid& grid = vcase.grid();
     const parallel::SlabDecomposition slabs(grid, comm); // serially the whole grid
     const double nu = settings.diffusion == Diffusion::none ? 0.0 : vcase.physics().nu;
@@ -144,8 +145,10 @@ int runVortex3d(const CommandLine& commandLine, const parallel::Communicator& co
         if (comm.isParallel() && dt * limits.maxSpeedOverDx > 1)
             throw vcase.controlDict().error(
                 vcase.control().maxCo ? "maxCo" : "deltaT",
-                "a step with Courant number <= 1 with -parallel (the back-trace reads " +
-                    std::to_string(slabGhostPlanes(settings.interpolation)) +
+                std::string("a step with Courant number <= 1 with -parallel (the ") +
+                    (vic ? "particle stencils read " : "back-trace reads ") +
+                    std::to_string(vic ? vicGhostPlanes()
+                                       : slabGhostPlanes(settings.interpolation)) +
                     " ghost planes across a slab face); it gives " +
                     std::to_string(dt * limits.maxSpeedOverDx));
         const std::int64_t step = run.clock().step() + 1;

@@ -4,9 +4,11 @@ fieldkit_integration_test(mpi_utilities_read_parallel_output
                           mpi/utilities_read_parallel_output.sh TIMEOUT 120
                           ARGS ${MPIEXEC_EXECUTABLE} ${CMAKE_BINARY_DIR}/tests/copy_case_parallel)
 set_tests_properties(mpi_utilities_read_parallel_output PROPERTIES LABELS mpi PROCESSORS 2)
-# vortex3d method = covector on 1, 2 and 3 ranks against the serial run (round-off), a restart
-# from 2 ranks on 3, the utilities on its output; SIGTERM under mpirun; the refusals.
-foreach(script vortex3d_covector_parallel vortex3d_sigterm vortex3d_parallel_bad_input)
+# vortex3d method = covector and method = vic on 1, 2 and 3 ranks against the serial run
+# (round-off), a restart from 2 ranks on 3, the utilities on its output; SIGTERM under mpirun;
+# the refusals.
+foreach(script vortex3d_covector_parallel vortex3d_vic_parallel vortex3d_sigterm
+               vortex3d_parallel_bad_input)
   fieldkit_integration_test(mpi_${script} mpi/${script}.sh TIMEOUT 180
                             ARGS ${MPIEXEC_EXECUTABLE})
   set_tests_properties(mpi_${script} PROPERTIES LABELS mpi PROCESSORS 2)

@@ -1,6 +1,6 @@
 # vortex3d -parallel refuses what it does not support with one clear line, and every rank ends
 # (an error checked alike on every rank exits 1 without MPI_Abort and without a hang):
-# method = vic; more ranks than z-planes; and -parallel without mpirun still runs (1 rank).
+# more ranks than z-planes; and -parallel without mpirun still runs (1 rank), vic and covector.
 # Args: mpiexec.
 set -eu
 mpiexec=$1
@@ -20,7 +20,10 @@ expectError() { # $1: ranks, $2: text the one error line must hold, then overrid
     ! grep -q MPI_ABORT "$dir/err"
 }
 printf 'method = vic\n' > "$dir/system/vortex3dDict"
-expectError 2 "not yet supported with -parallel"
+"$FIELDKIT_BIN/vortex3d" -case "$dir" -parallel > "$dir/log"
+grep -q "nProcs : 1 rank" "$dir/log"
+echo "method = vic with -parallel without mpirun: ran on 1 rank"
+rm -rf "$dir"/0.* "$dir"/[1-9]*
 printf 'method = covector\n' > "$dir/system/vortex3dDict"
 # 3 ranks on 2 planes: FFTW-MPI's blocks leave a rank empty.
 expectError 3 "cells" --meshDict.cells="8 8 2"
