@@ -7,11 +7,16 @@ set_tests_properties(mpi_utilities_read_parallel_output PROPERTIES LABELS mpi PR
 # vortex3d method = covector and method = vic on 1, 2 and 3 ranks against the serial run
 # (round-off), a restart from 2 ranks on 3, the utilities on its output; SIGTERM under mpirun;
 # the refusals.
-foreach(script vortex3d_covector_parallel vortex3d_vic_parallel vortex3d_sigterm
-               vortex3d_parallel_bad_input)
+foreach(script vortex3d_covector_parallel vortex3d_vic_parallel vortex3d_parallel_bad_input)
   fieldkit_integration_test(mpi_${script} mpi/${script}.sh TIMEOUT 180
                             ARGS ${MPIEXEC_EXECUTABLE})
   set_tests_properties(mpi_${script} PROPERTIES LABELS mpi PROCESSORS 2)
+endforeach()
+# SIGTERM to one rank and to mpirun: one consistent time, every rank ends (lbm3d, vortex3d).
+foreach(solver lbm3d vortex3d)
+  fieldkit_integration_test(mpi_${solver}_sigterm mpi/sigterm_under_mpirun.sh TIMEOUT 180
+                            ARGS ${MPIEXEC_EXECUTABLE} ${solver})
+  set_tests_properties(mpi_${solver}_sigterm PROPERTIES LABELS mpi PROCESSORS 2)
 endforeach()
 # Errors under mpirun: injected write failures and a blow-up end every rank with one line.
 fieldkit_integration_test(mpi_parallel_run_errors mpi/parallel_run_errors.sh TIMEOUT 300

@@ -1,4 +1,4 @@
-# SIGTERM during a 2-rank vortex3d -parallel run (issue 8), in its two forms:
+# SIGTERM during a 2-rank -parallel run (issue 8), in its two forms:
 #  - to one rank only (as a scheduler's signal that reaches the tasks at different instants):
 #    the ranks combine their stop flags once per step, so both stop after the same step, write
 #    that one time together and exit 0, and so mpirun exits 0;
@@ -6,18 +6,35 @@
 #    MPI's mpirun reports its own signal with exit status 1 even though the ranks exit 0, so
 #    the status is not checked; the log's "End" is rank 0's last line).
 # Either way the time directory is complete (no temporary left), its fields.h5 holds the time
-# and step of its name, and diagnostics.csv ends at that time.
-# Args: mpiexec.
+# and step of its name and the solver's datasets, and diagnostics.csv ends at that time.
+# Args: mpiexec solver (vortex3d: a ring, method covector; lbm3d: lbm3d_make_case.py's walls case).
 set -eu
 mpiexec=$1
-source "$FIELDKIT_SOURCE/tests/integration/vortex3d/makeCase.sh"
+solver=$2
+here="$FIELDKIT_SOURCE/tests/integration/mpi"
+makeSolverCase() { # $1: case directory; a run far longer than the test waits
+    case $solver in
+    vortex3d)
+        source "$FIELDKIT_SOURCE/tests/integration/vortex3d/makeCase.sh"
+        makeCase "$1" "24 24 24" "8 8 8" 0.001 1000 1000 vortexRing '[ring.main]' \
+            'radius = 1.5' 'delta = 0.5' 'circulation = 8' 'centre = 4 4 3' 'axis = 0 0 1'
+        printf 'method = covector\ndiagnosticsInterval = 1\n' > "$1/system/vortex3dDict"
+        datasets="U omega Uprevious" ;;
+    lbm3d)
+        rm -rf "$1"
+        /usr/bin/python3 "$here/lbm3d_make_case.py" "$1" walls
+        overrides="--controlDict.endTime=1e6 --controlDict.writeInterval=1e6"
+        overrides="$overrides --lbm3dDict.diagnosticsInterval=1"
+        datasets="U rho f" ;;
+    esac
+}
 run() { # $1: case, $2: rank | mpirun
 dir="$FIELDKIT_SCRATCH/$1"
-makeCase "$dir" "24 24 24" "8 8 8" 0.001 1000 1000 vortexRing \
-    '[ring.main]' 'radius = 1.5' 'delta = 0.5' 'circulation = 8' 'centre = 4 4 3' 'axis = 0 0 1'
-printf 'method = covector\ndiagnosticsInterval = 1\n' > "$dir/system/vortex3dDict"
-"$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$FIELDKIT_BIN/vortex3d" -case "$dir" \
-    -parallel > "$dir/log" 2> "$dir/err" &
+overrides=""
+makeSolverCase "$dir"
+# shellcheck disable=SC2086
+"$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$FIELDKIT_BIN/$solver" -case "$dir" \
+    -parallel $overrides > "$dir/log" 2> "$dir/err" &
 pid=$!
 # Wait until the ranks are stepping (diagnostics rows after the initial one), then signal.
 for _ in $(seq 1 300); do
@@ -33,14 +50,14 @@ fi
 rc=0
 wait "$pid" || rc=$?
 cat "$dir/err"
-echo "SIGTERM to $2: mpirun exit status $rc"
+echo "$solver, SIGTERM to $2: mpirun exit status $rc"
 [ "$2" = mpirun ] || [ "$rc" -eq 0 ]
 grep -q "Stopped by signal: wrote time" "$dir/log"
 tail -1 "$dir/log" | grep -q End
-/usr/bin/python3 - "$dir" <<'PY'
+/usr/bin/python3 - "$dir" "$datasets" <<'PY'
 import os, sys
 import h5py
-case = sys.argv[1]
+case, datasets = sys.argv[1], set(sys.argv[2].split())
 times = sorted(t for t in os.listdir(case) if t[0].isdigit())
 hidden = [t for t in os.listdir(case) if t.startswith(".")]
 print("time directories:", times, "hidden:", hidden)
@@ -48,7 +65,7 @@ assert len(times) == 2 and times[0] == "0", "expected time 0 and exactly one wri
 assert not hidden, "a temporary was left behind"
 with h5py.File(f"{case}/{times[1]}/fields.h5", "r") as f:
     t, step = float(f.attrs["time"]), int(f.attrs["step"])
-    assert {"U", "omega", "Uprevious"} <= set(f.keys())
+    assert datasets <= set(f.keys()), f"{sorted(f.keys())} lacks some of {sorted(datasets)}"
 assert f"{t:.6g}" == times[1], f"fields.h5 time {t} in {times[1]}"  # timePrecision 6
 rows = [l for l in open(f"{case}/postProcessing/diagnostics.csv") if not l[0] in "#t"]
 last = float(rows[-1].split(",")[0])
@@ -56,5 +73,5 @@ print(f"stopped at time {t} (step {step}); last diagnostics row at {last}")
 assert step > 0 and abs(last - t) <= 1e-9 * max(1.0, t)
 PY
 }
-run sigtermRank rank
-run sigtermMpirun mpirun
+run "${solver}_sigtermRank" rank
+run "${solver}_sigtermMpirun" mpirun
