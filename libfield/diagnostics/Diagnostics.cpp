@@ -6,6 +6,7 @@
 #include "core/Error.hpp"
 #include "core/Loop.hpp"
 #include "parallel/Halo.hpp"
+#include "spectral/DistributedSpectral.hpp"
 #include "spectral/Spectral.hpp"
 
 namespace fieldkit {
@@ -240,11 +241,75 @@ Diagnostics computeDiagnostics(const DiagnosticsInput& in) {
     return d;
 }
 
+namespace {
+
+// METHODS §6 from the particles of every rank's slab: each rank's partial sums (deterministic
+// within the rank), combined by one Communicator::sum.
+Diagnostics particleDiagnosticsOnSlabs(const DiagnosticsInput& in,
+                                       const parallel::SlabDecomposition& slabs,
+                                       const parallel::Communicator& comm) {
+    const Grid& g = *in.grid;
+    const ParticleSet& particles = *in.particles;
+    VectorField curl;
+    if (!in.omega) {
+        if (!in.slabSpectral)
+            throw std::invalid_argument("computeDiagnostics on slabs: omega or slabSpectral");
+        curl = VectorField(in.U->grid(), 3);
+        in.slabSpectral->curl(*in.U, curl);
+    }
+    const VectorField U = parallel::withGhosts(*in.U, 1, slabs, comm);
+    const VectorField omega = parallel::withGhosts(in.omega ? *in.omega : curl, 1, slabs, comm);
+    const double share = double(U.interior().count()) / double(g.cellCount());
+    const Vec3 p = particleMomentum(particles);
+    const Vec3 l = particleAngularMomentum(particles, g, in.inertia);
+    const double energy = parallelSumN(particles.size(), [&](std::size_t n) {
+        return 0.5 * particles.mass[n] * particles.velocity(n).squaredNorm();
+    });
+    double sums[12] = {particleMass(particles),
+                       p[0],
+                       p[1],
+                       p[2],
+                       l[0],
+                       l[1],
+                       l[2],
+                       energy,
+                       share * enstrophyOf(omega),
+                       share * helicityOf(U, omega),
+                       double(particles.size()),
+                       share * gridKineticEnergy(U, nullptr, in.rho0)};
+    comm.sum(std::span<double>(sums));
+    Diagnostics d;
+    if (sums[10] > 0) {
+        d.mass = sums[0];
+        d.momentum = Vec3(sums[1], sums[2], sums[3]);
+        d.angularMomentum = Vec3(sums[4], sums[5], sums[6]);
+        d.kineticEnergy = sums[0] > 0 ? sums[7] / sums[0] : 0.0;
+    } else { // no particle anywhere: the grid's values, as serially
+        d.mass = gridMass(g, nullptr, in.rho0);
+        const Vec3 gp = gridMomentum(U, nullptr, in.rho0);
+        const Vec3 gl = gridAngularMomentum(U, nullptr, in.rho0);
+        double grid[6] = {gp[0], gp[1], gp[2], gl[0], gl[1], gl[2]};
+        comm.sum(std::span<double>(grid));
+        d.momentum = Vec3(grid[0], grid[1], grid[2]);
+        d.angularMomentum = Vec3(grid[3], grid[4], grid[5]);
+        d.kineticEnergy = sums[11];
+    }
+    d.enstrophy = sums[8];
+    d.helicity = sums[9];
+    d.dissipation = 2 * in.nu * d.enstrophy;
+    if (in.omega) d.maxDivergenceOmega = comm.max(maxCentralDivergence(omega));
+    d.maxDivergence = comm.max(maxCentralDivergence(U));
+    return d;
+}
+
+} // namespace
+
 Diagnostics computeDiagnostics(const DiagnosticsInput& in, const parallel::SlabDecomposition& slabs,
                                const parallel::Communicator& comm) {
     if (!comm.isParallel()) return computeDiagnostics(in);
-    if (!in.omega || in.rho || in.particles)
-        throw std::invalid_argument("computeDiagnostics on slabs: grid U and omega, uniform rho");
+    if (in.rho) throw std::invalid_argument("computeDiagnostics on slabs: uniform rho");
+    if (in.particles) return particleDiagnosticsOnSlabs(in, slabs, comm);
+    if (!in.omega) throw std::invalid_argument("computeDiagnostics on slabs: grid U and omega");
     const Grid& g = *in.grid;
     const VectorField U = parallel::withGhosts(*in.U, 1, slabs, comm);
     const VectorField omega = parallel::withGhosts(*in.omega, 1, slabs, comm);

@@ -19,6 +19,7 @@
 namespace fieldkit {
 
 class Spectral;
+class DistributedSpectral;
 
 struct Diagnostics {
     double mass = 0;
@@ -51,6 +52,7 @@ struct DiagnosticsInput {
     const ParticleSet* particles = nullptr; // when set: mass, momenta and energy from particles
     InertiaOf inertia;                      // with particles that carry C (APIC)
     Spectral* spectral = nullptr;           // for the curl on a periodic grid (else made here)
+    DistributedSpectral* slabSpectral = nullptr; // on slabs: the curl when omega is not given
 };
 
 Diagnostics computeDiagnostics(const DiagnosticsInput& in);
@@ -60,6 +62,9 @@ Diagnostics computeDiagnostics(const DiagnosticsInput& in);
 // the cells, combined by one Communicator::sum (MPI_Allreduce: reproducible for a given rank
 // count; across rank counts the summation order differs, so the values agree to round-off).
 // The central divergences read one ghost plane across the slab faces. Serially it is the first.
+// With particles (each rank's own; omega given, or the curl of U by slabSpectral): mass,
+// momenta and energy are the particles' as serially, from the ranks' partial sums (the energy
+// as Σ ½ m|v|² / Σ m of the totals); maxDivergenceOmega only when omega is given, as serially.
 Diagnostics computeDiagnostics(const DiagnosticsInput& in, const parallel::SlabDecomposition& slabs,
                                const parallel::Communicator& comm);
 

@@ -2,6 +2,7 @@
 // first interleaved per node, then each particle gathers its footprint in one pass.
 #include "particles/Transfer.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -23,7 +24,7 @@ constexpr int lanesFor(TransferScheme s) { return s == TransferScheme::blend ? 8
 // The gathers of every scheme in one loop body; the scheme is a template argument so each
 // instantiation keeps only its own arithmetic. Node lanes: pic and apic (vNew, 0), flip
 // (vNew - vOld, 0), blend (vNew, 0, vNew - vOld, 0).
-template <class K, TransferScheme S>
+template <class K, TransferScheme S, bool Window>
 void gatherAll(ParticleSet& p, const StencilGrid& g, const NodeNumbering& number,
                const NodeValues<lanesFor(S)>* nodes, double flipRatio) {
     constexpr int W = K::width;
@@ -48,7 +49,7 @@ void gatherAll(ParticleSet& p, const StencilGrid& g, const NodeNumbering& number
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
         Stencil<W> st;
-        computeStencil<K, gradient>(g, {x0[i], x1[i], x2[i]}, st);
+        computeStencil<K, gradient, Window>(g, {x0[i], x1[i], x2[i]}, st);
         NodeValues<L> sum;
         Node4 bc[3]; // apic: column e of B_p (of C_p for the linear kernel)
         if constexpr (apic) {
@@ -81,9 +82,15 @@ void gatherAll(ParticleSet& p, const StencilGrid& g, const NodeNumbering& number
 
 template <TransferScheme S>
 void gatherScheme(ParticleSet& p, KernelType kernel, const StencilGrid& g, const Grid& grid,
-                  const NodeValues<lanesFor(S)>* nodes, double flipRatio) {
-    const NodeNumbering number(grid);
-    withBSpline(kernel, [&](auto k) { gatherAll<decltype(k), S>(p, g, number, nodes, flipRatio); });
+                  const TransferNodes& held, const NodeValues<lanesFor(S)>* nodes,
+                  double flipRatio) {
+    const NodeNumbering number(grid, held.nodes.lo[2]);
+    withBSpline(kernel, [&](auto k) {
+        if (held.window)
+            gatherAll<decltype(k), S, true>(p, g, number, nodes, flipRatio);
+        else
+            gatherAll<decltype(k), S, false>(p, g, number, nodes, flipRatio);
+    });
 }
 
 } // namespace
@@ -91,47 +98,52 @@ void gatherScheme(ParticleSet& p, KernelType kernel, const StencilGrid& g, const
 void gridToParticle(ParticleSet& p, KernelType kernel, TransferScheme scheme, double flipRatio,
                     const VectorField& vNew, const VectorField& vOld) {
     const Grid& grid = vNew.grid();
-    requireWholeGrid(vNew, 3, grid, "gridToParticle: vNew");
+    const TransferNodes held = transferNodes(vNew, 3, "gridToParticle: vNew");
     if (scheme == TransferScheme::flip || scheme == TransferScheme::blend)
-        requireWholeGrid(vOld, 3, grid, "gridToParticle: vOld");
+        if (!(transferNodes(vOld, 3, "gridToParticle: vOld") == held) ||
+            !(vOld.grid().cells() == grid.cells()))
+            throw std::invalid_argument("gridToParticle: vNew and vOld hold different nodes");
     if (scheme == TransferScheme::blend && !(flipRatio >= 0.0 && flipRatio <= 1.0))
         throw std::invalid_argument("gridToParticle: flipRatio must lie in [0, 1], got " +
                                     std::to_string(flipRatio));
     if (scheme == TransferScheme::apic && !p.hasAffine())
         throw std::invalid_argument("gridToParticle: apic needs particles carrying C_p");
-    const StencilGrid g(grid);
+    // A slab window reads its ghost planes: fill them first (parallel::fillGhosts).
+    std::atomic<bool> outside{false};
+    const StencilGrid g = held.stencilGrid(grid, outside);
     const auto un = vNew.view();
     const auto uo = vOld.view();
     switch (scheme) {
     case TransferScheme::pic:
     case TransferScheme::apic: {
-        const auto nodes = makeNodeBuffer<4>(grid, [&](int i, int j, int k, Node4& n) {
+        const auto nodes = makeNodeBuffer<4>(grid, held.nodes, [&](int i, int j, int k, Node4& n) {
             for (int c = 0; c < 3; ++c) n[c] = un(i, j, k, c);
         });
         if (scheme == TransferScheme::pic)
-            gatherScheme<TransferScheme::pic>(p, kernel, g, grid, nodes.data(), flipRatio);
+            gatherScheme<TransferScheme::pic>(p, kernel, g, grid, held, nodes.data(), flipRatio);
         else
-            gatherScheme<TransferScheme::apic>(p, kernel, g, grid, nodes.data(), flipRatio);
+            gatherScheme<TransferScheme::apic>(p, kernel, g, grid, held, nodes.data(), flipRatio);
         break;
     }
     case TransferScheme::flip: {
-        const auto nodes = makeNodeBuffer<4>(grid, [&](int i, int j, int k, Node4& n) {
+        const auto nodes = makeNodeBuffer<4>(grid, held.nodes, [&](int i, int j, int k, Node4& n) {
             for (int c = 0; c < 3; ++c) n[c] = un(i, j, k, c) - uo(i, j, k, c);
         });
-        gatherScheme<TransferScheme::flip>(p, kernel, g, grid, nodes.data(), flipRatio);
+        gatherScheme<TransferScheme::flip>(p, kernel, g, grid, held, nodes.data(), flipRatio);
         break;
     }
     case TransferScheme::blend: {
-        const auto nodes = makeNodeBuffer<8>(grid, [&](int i, int j, int k, Simd8& n) {
+        const auto nodes = makeNodeBuffer<8>(grid, held.nodes, [&](int i, int j, int k, Simd8& n) {
             for (int c = 0; c < 3; ++c) {
                 n[c] = un(i, j, k, c);
                 n[4 + c] = un(i, j, k, c) - uo(i, j, k, c);
             }
         });
-        gatherScheme<TransferScheme::blend>(p, kernel, g, grid, nodes.data(), flipRatio);
+        gatherScheme<TransferScheme::blend>(p, kernel, g, grid, held, nodes.data(), flipRatio);
         break;
     }
     }
+    requireInsideWindow(outside, "gridToParticle");
 }
 
 } // namespace fieldkit

@@ -1,5 +1,6 @@
 #include "particles/Interpolation.hpp"
 
+#include <atomic>
 #include <cstdint>
 
 #include "particles/FieldChecks.hpp"
@@ -13,31 +14,32 @@ namespace {
 
 using Node4 = NodeValues<4>;
 
-template <class K>
+template <class K, bool Window>
 Vec3 sampleNodes(const StencilGrid& g, const NodeNumbering& number, const Node4* nodes,
                  const double (&x)[3]) {
     Stencil<K::width> st;
-    computeStencil<K>(g, x, st);
+    computeStencil<K, false, Window>(g, x, st);
     Node4 sum;
     gatherSum(nodes, number, st, sum);
     return {sum[0], sum[1], sum[2]};
 }
 
-NodeBuffer4 velocityNodes(const VectorField& u) {
+NodeBuffer4 velocityNodes(const VectorField& u, const TransferNodes& held) {
     const auto view = u.view();
-    return makeNodeBuffer<4>(u.grid(), [&](int i, int j, int k, Node4& n) {
+    return makeNodeBuffer<4>(u.grid(), held.nodes, [&](int i, int j, int k, Node4& n) {
         for (int c = 0; c < 3; ++c) n[c] = view(i, j, k, c);
     });
 }
 
-template <class K>
-void advectThroughGrid(ParticleSet& p, AdvectionScheme scheme, double dt, const VectorField& u) {
-    const StencilGrid g(u.grid());
-    const NodeNumbering number(u.grid());
-    const NodeBuffer4 nodes = velocityNodes(u);
+template <class K, bool Window>
+void advectThroughGrid(ParticleSet& p, AdvectionScheme scheme, double dt, const VectorField& u,
+                       const TransferNodes& held, std::atomic<bool>& outside) {
+    const StencilGrid g = held.stencilGrid(u.grid(), outside);
+    const NodeNumbering number(u.grid(), held.nodes.lo[2]);
+    const NodeBuffer4 nodes = velocityNodes(u, held);
     const std::size_t np = p.size();
     auto at = [&](const Vec3& y) {
-        return sampleNodes<K>(g, number, nodes.data(), {y[0], y[1], y[2]});
+        return sampleNodes<K, Window>(g, number, nodes.data(), {y[0], y[1], y[2]});
     };
 #pragma omp parallel for schedule(static)
     for (std::size_t q = 0; q < np; ++q) {
@@ -81,20 +83,25 @@ Vec3 interpolate(const VectorField& u, KernelType kernel, const Vec3& x) {
 void interpolate(const VectorField& u, KernelType kernel,
                  const std::array<std::vector<double>, 3>& x,
                  std::array<std::vector<double>, 3>& values) {
-    requireWholeGrid(u, 3, u.grid(), "interpolate: u");
-    const StencilGrid g(u.grid());
-    const NodeNumbering number(u.grid());
-    const NodeBuffer4 nodes = velocityNodes(u);
+    const TransferNodes held = transferNodes(u, 3, "interpolate: u");
+    std::atomic<bool> outside{false};
+    const StencilGrid g = held.stencilGrid(u.grid(), outside);
+    const NodeNumbering number(u.grid(), held.nodes.lo[2]);
+    const NodeBuffer4 nodes = velocityNodes(u, held);
     const std::size_t n = x[0].size();
     for (auto& c : values) c.resize(n);
     withBSpline(kernel, [&](auto k) {
         using K = decltype(k);
 #pragma omp parallel for schedule(static)
         for (std::size_t q = 0; q < n; ++q) {
-            const Vec3 s = sampleNodes<K>(g, number, nodes.data(), {x[0][q], x[1][q], x[2][q]});
+            const Vec3 s =
+                held.window
+                    ? sampleNodes<K, true>(g, number, nodes.data(), {x[0][q], x[1][q], x[2][q]})
+                    : sampleNodes<K, false>(g, number, nodes.data(), {x[0][q], x[1][q], x[2][q]});
             for (int c = 0; c < 3; ++c) values[std::size_t(c)][q] = s[c];
         }
     });
+    requireInsideWindow(outside, "interpolate");
 }
 
 void advect(ParticleSet& p, AdvectionScheme scheme, double dt, const VectorField& u,
@@ -108,8 +115,15 @@ void advect(ParticleSet& p, AdvectionScheme scheme, double dt, const VectorField
             for (std::size_t q = 0; q < np; ++q) x[q] += dt * v[q];
         }
     } else {
-        requireWholeGrid(u, 3, u.grid(), "advect: u");
-        withBSpline(kernel, [&](auto k) { advectThroughGrid<decltype(k)>(p, scheme, dt, u); });
+        const TransferNodes held = transferNodes(u, 3, "advect: u");
+        std::atomic<bool> outside{false};
+        withBSpline(kernel, [&](auto k) {
+            if (held.window)
+                advectThroughGrid<decltype(k), true>(p, scheme, dt, u, held, outside);
+            else
+                advectThroughGrid<decltype(k), false>(p, scheme, dt, u, held, outside);
+        });
+        requireInsideWindow(outside, "advect");
     }
     p.wrapPeriodic(u.grid());
 }

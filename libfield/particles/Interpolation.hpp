@@ -16,7 +16,8 @@ namespace fieldkit {
 Vec3 interpolate(const VectorField& u, KernelType kernel, const Vec3& x);
 
 // values[c][q] = u_c at (x[0][q], x[1][q], x[2][q]); values is resized to match x and must not
-// be x itself.
+// be x itself. u may be a slab with ghost planes filled (parallel::fillGhosts): the points must
+// then lie in the slab, within the ghost width less the kernel's reach (else a RunError).
 void interpolate(const VectorField& u, KernelType kernel,
                  const std::array<std::vector<double>, 3>& x,
                  std::array<std::vector<double>, 3>& values);
@@ -29,7 +30,8 @@ enum class AdvectionScheme {
 
 // Moves the particles one step and wraps them into the box of u's grid on periodic axes. u's
 // values and kernel are read by rk2 and rk3 only; stage positions are not wrapped (the gather
-// takes any position modulo the box).
+// takes any position modulo the box). On a slab u (ghost planes filled) every stage's stencil
+// must stay within the ghosts, else a RunError; migrate the particles afterwards.
 void advect(ParticleSet& p, AdvectionScheme scheme, double dt, const VectorField& u,
             KernelType kernel);
 

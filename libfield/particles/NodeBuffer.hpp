@@ -2,10 +2,12 @@
 // Grid values interleaved per node, all of a node's values in one SIMD value, so that a footprint
 // entry costs one vector load or update instead of one access per field component (compilers do
 // not find this vectorisation across the components on their own). Used inside the transfers;
-// nodes are numbered (k ny + j) nx + i over the whole grid.
+// nodes are numbered (k ny + j) nx + i over the whole grid, or over a slab window of z planes
+// from zFirst (k - zFirst in place of k: particles/Stencil.hpp).
 #include <cstdint>
 #include <memory>
 #include <type_traits>
+#include <utility>
 
 #include "core/Box.hpp"
 #include "core/Grid.hpp"
@@ -44,24 +46,31 @@ using NodeBuffer8 = NodeBuffer<Simd8>;
 struct NodeNumbering {
     int nx = 1;
     std::int64_t nxy = 1;
-    explicit NodeNumbering(const Grid& g)
-        : nx(g.cells(0)), nxy(std::int64_t(g.cells(0)) * g.cells(1)) {}
+    int zFirst = 0;
+    explicit NodeNumbering(const Grid& g, int firstPlane = 0)
+        : nx(g.cells(0)), nxy(std::int64_t(g.cells(0)) * g.cells(1)), zFirst(firstPlane) {}
     std::int64_t operator()(int i, int j, int k) const {
-        return k * nxy + std::int64_t(j) * nx + i;
+        return (k - zFirst) * nxy + std::int64_t(j) * nx + i;
     }
 };
 
-// A buffer over the whole grid with node (i, j, k) zeroed, then set by set(i, j, k, values).
+// A buffer over `nodes` (the whole grid, or a window of whole z planes) with node (i, j, k)
+// zeroed, then set by set(i, j, k, values).
 template <int Lanes, class F>
-NodeBuffer<NodeValues<Lanes>> makeNodeBuffer(const Grid& grid, F&& set) {
-    NodeBuffer<NodeValues<Lanes>> buffer(std::size_t(grid.cellCount()));
-    const NodeNumbering number(grid);
-    parallelFor(grid.global(), [&](int i, int j, int k) {
+NodeBuffer<NodeValues<Lanes>> makeNodeBuffer(const Grid& grid, const Box& nodes, F&& set) {
+    NodeBuffer<NodeValues<Lanes>> buffer(std::size_t(nodes.count()));
+    const NodeNumbering number(grid, nodes.lo[2]);
+    parallelFor(nodes, [&](int i, int j, int k) {
         NodeValues<Lanes>& n = buffer[std::size_t(number(i, j, k))];
         n = NodeValues<Lanes>{};
         set(i, j, k, n);
     });
     return buffer;
+}
+
+template <int Lanes, class F>
+NodeBuffer<NodeValues<Lanes>> makeNodeBuffer(const Grid& grid, F&& set) {
+    return makeNodeBuffer<Lanes>(grid, grid.global(), std::forward<F>(set));
 }
 
 } // namespace fieldkit

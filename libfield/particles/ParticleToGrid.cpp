@@ -21,7 +21,7 @@ using Node4 = NodeValues<4>;
 // receives wz wy wx m (v + C (x_i - x_p)) with C (x_i - x_p) = Σ_e C[:, e] offset_e, so the
 // z and y parts are formed once per plane and row and the x part once per particle: the
 // innermost loop is two 4-wide multiply-adds per footprint node.
-template <class K, bool Affine>
+template <class K, bool Affine, bool Window>
 void scatterParticles(const ParticleSet& p, const SlabPlan& plan, int slab, const StencilGrid& g,
                       const NodeNumbering& number, Node4* acc) {
     constexpr int W = K::width;
@@ -36,7 +36,7 @@ void scatterParticles(const ParticleSet& p, const SlabPlan& plan, int slab, cons
          ++q) {
         const std::size_t i = plan.particle(q);
         Stencil<W> st;
-        computeStencil<K>(g, {x0[i], x1[i], x2[i]}, st);
+        computeStencil<K, false, Window>(g, {x0[i], x1[i], x2[i]}, st);
         const double m = mass[i];
         const Node4 mv = {m, m * v0[i], m * v1[i], m * v2[i]};
         Node4 mc[3] = {}; // column e of m C_p, lane 0 (mass) zero
@@ -62,44 +62,54 @@ void scatterParticles(const ParticleSet& p, const SlabPlan& plan, int slab, cons
     }
 }
 
-template <class K, bool Affine>
+template <class K, bool Affine, bool Window>
 void scatterAll(const ParticleSet& p, const StencilGrid& g, const NodeNumbering& number,
                 Node4* acc) {
     const SlabPlan plan = planSlabs(p, g);
     for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1)
         for (int s = colour; s < plan.slabs; s += 2)
-            scatterParticles<K, Affine>(p, plan, s, g, number, acc);
+            scatterParticles<K, Affine, Window>(p, plan, s, g, number, acc);
     }
 }
 
-// m_i and (mv)_i of every node, interleaved.
-NodeBuffer4 accumulate(const ParticleSet& p, KernelType kernel, bool withAffine, const Grid& grid) {
+// m_i and (mv)_i of every node held (the grid, or a slab window), interleaved.
+NodeBuffer4 accumulate(const ParticleSet& p, KernelType kernel, bool withAffine, const Grid& grid,
+                       const TransferNodes& held) {
     if (withAffine && !p.hasAffine())
         throw std::invalid_argument("particleToGrid: withAffine needs particles carrying C_p");
-    const StencilGrid g(grid);
-    const NodeNumbering number(grid);
-    NodeBuffer4 acc = makeNodeBuffer<4>(grid, [](int, int, int, Node4&) {});
+    std::atomic<bool> outside{false};
+    const StencilGrid g = held.stencilGrid(grid, outside);
+    const NodeNumbering number(grid, held.nodes.lo[2]);
+    NodeBuffer4 acc = makeNodeBuffer<4>(grid, held.nodes, [](int, int, int, Node4&) {});
     withBSpline(kernel, [&](auto k) {
         using K = decltype(k);
-        if (withAffine)
-            scatterAll<K, true>(p, g, number, acc.data());
-        else
-            scatterAll<K, false>(p, g, number, acc.data());
+        if (held.window) {
+            if (withAffine)
+                scatterAll<K, true, true>(p, g, number, acc.data());
+            else
+                scatterAll<K, false, true>(p, g, number, acc.data());
+        } else if (withAffine) {
+            scatterAll<K, true, false>(p, g, number, acc.data());
+        } else {
+            scatterAll<K, false, false>(p, g, number, acc.data());
+        }
     });
+    requireInsideWindow(outside, "particleToGrid");
     return acc;
 }
 
-// Writes m_i, and (mv)_i or v_i = (mv)_i / m_i (0 where m_i = 0), into the fields.
-void writeNodes(const NodeBuffer4& acc, bool asVelocity, ScalarField& gridMass,
-                VectorField& gridVector) {
+// Writes m_i, and (mv)_i or v_i = (mv)_i / m_i (0 where m_i = 0), into the fields' held nodes
+// (a slab window's ghost planes included).
+void writeNodes(const NodeBuffer4& acc, const TransferNodes& held, bool asVelocity,
+                ScalarField& gridMass, VectorField& gridVector) {
     const Grid& grid = gridVector.grid();
-    const NodeNumbering number(grid);
+    const NodeNumbering number(grid, held.nodes.lo[2]);
     if (gridMass.ghosts() > 0) gridMass.fill(0.0);
     if (gridVector.ghosts() > 0) gridVector.fill(0.0);
     const auto m = gridMass.view();
     const auto u = gridVector.view();
-    parallelFor(grid.global(), [&](int i, int j, int k) {
+    parallelFor(held.nodes, [&](int i, int j, int k) {
         const Node4& n = acc[std::size_t(number(i, j, k))];
         m(i, j, k) = n[0];
         for (int c = 0; c < 3; ++c)
@@ -107,37 +117,46 @@ void writeNodes(const NodeBuffer4& acc, bool asVelocity, ScalarField& gridMass,
     });
 }
 
-void requireTransferFields(const ScalarField& gridMass, const VectorField& gridVector) {
-    requireWholeGrid(gridVector, 3, gridVector.grid(), "particleToGrid: momentum or velocity");
-    requireWholeGrid(gridMass, 1, gridVector.grid(), "particleToGrid: mass");
+TransferNodes requireTransferFields(const ScalarField& gridMass, const VectorField& gridVector) {
+    const TransferNodes held = transferNodes(gridVector, 3, "particleToGrid: momentum or velocity");
+    if (!(transferNodes(gridMass, 1, "particleToGrid: mass") == held) ||
+        !(gridMass.grid().cells() == gridVector.grid().cells()))
+        throw std::invalid_argument(
+            "particleToGrid: mass and momentum fields hold different nodes");
+    return held;
 }
 
 } // namespace
 
 void particleToGridMomentum(const ParticleSet& p, KernelType kernel, bool withAffine,
                             ScalarField& gridMass, VectorField& gridMomentum) {
-    requireTransferFields(gridMass, gridMomentum);
-    writeNodes(accumulate(p, kernel, withAffine, gridMomentum.grid()), false, gridMass,
+    const TransferNodes held = requireTransferFields(gridMass, gridMomentum);
+    writeNodes(accumulate(p, kernel, withAffine, gridMomentum.grid(), held), held, false, gridMass,
                gridMomentum);
 }
 
 void particleToGrid(const ParticleSet& p, KernelType kernel, bool withAffine, ScalarField& gridMass,
                     VectorField& gridVelocity) {
-    requireTransferFields(gridMass, gridVelocity);
-    writeNodes(accumulate(p, kernel, withAffine, gridVelocity.grid()), true, gridMass,
+    const TransferNodes held = requireTransferFields(gridMass, gridVelocity);
+    if (held.window)
+        throw std::invalid_argument("particleToGrid on a slab: use particleToGridMomentum, "
+                                    "parallel::addGhostsToOwners, then velocityFromMomentum");
+    writeNodes(accumulate(p, kernel, withAffine, gridVelocity.grid(), held), held, true, gridMass,
                gridVelocity);
 }
 
 void velocityFromMomentum(const ScalarField& gridMass, const VectorField& gridMomentum,
                           VectorField& gridVelocity) {
-    const Grid& grid = gridMomentum.grid();
-    requireWholeGrid(gridMomentum, 3, grid, "velocityFromMomentum: momentum");
-    requireWholeGrid(gridMass, 1, grid, "velocityFromMomentum: mass");
-    requireWholeGrid(gridVelocity, 3, grid, "velocityFromMomentum: velocity");
+    transferNodes(gridMomentum, 3, "velocityFromMomentum: momentum"); // the grid or a slab
+    if (!(gridMass.interior() == gridMomentum.interior()) ||
+        !(gridVelocity.interior() == gridMomentum.interior()) || gridMass.components() != 1 ||
+        gridVelocity.components() != 3)
+        throw std::invalid_argument("velocityFromMomentum: fields of different cells");
     const auto m = gridMass.view();
     const auto mv = gridMomentum.view();
     const auto u = gridVelocity.view();
-    parallelFor(grid.global(), [&](int i, int j, int k) {
+    // The owned cells (a slab's interior; ghosts of a scatter are folded into them first).
+    parallelFor(gridMomentum.interior(), [&](int i, int j, int k) {
         const double mi = m(i, j, k);
         for (int c = 0; c < 3; ++c) u(i, j, k, c) = mi > 0.0 ? mv(i, j, k, c) / mi : 0.0;
     });

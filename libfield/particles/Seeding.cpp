@@ -1,5 +1,6 @@
 #include "particles/Seeding.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -27,6 +28,12 @@ std::optional<Index3> seedingLattice(const Grid& grid, int particlesPerCell) {
 
 ParticleSet seedParticles(const Grid& grid, int particlesPerCell, std::uint64_t seed, double rho,
                           const std::function<bool(const Vec3&)>& inside) {
+    return seedParticlesOfCells(grid, grid.local(), particlesPerCell, seed, rho, inside);
+}
+
+ParticleSet seedParticlesOfCells(const Grid& grid, const Box& cells, int particlesPerCell,
+                                 std::uint64_t seed, double rho,
+                                 const std::function<bool(const Vec3&)>& inside) {
     const auto lattice = seedingLattice(grid, particlesPerCell);
     if (!lattice)
         throw std::invalid_argument("seedParticles: no sub-cell lattice for this particlesPerCell");
@@ -37,9 +44,14 @@ ParticleSet seedParticles(const Grid& grid, int particlesPerCell, std::uint64_t 
     const double mass = rho * grid.cellVolume() / particlesPerCell;
     const Vec3 upper = grid.origin() + grid.length();
     ParticleSet p;
-    loopSerial(grid.local(), [&](int i, int j, int k) {
+    // Every cell of the grid's local box up to the last plane of `cells` draws its numbers
+    // (cells outside `cells` discard their particles), so the sequence is the one of the box.
+    Box drawn = grid.local();
+    drawn.hi[2] = std::min(drawn.hi[2], cells.hi[2]);
+    loopSerial(drawn, [&](int i, int j, int k) {
         const Vec3 centre = grid.cellCentre(i, j, k);
         if (inside && !inside(centre)) return;
+        const bool keep = cells.contains(i, j, k);
         const Vec3 corner = centre - 0.5 * dx;
         loopSerial(Box{{0, 0, 0}, {(*lattice)[0] - 1, (*lattice)[1] - 1, (*lattice)[2] - 1}},
                    [&](int a, int b, int c) {
@@ -50,7 +62,7 @@ ParticleSet seedParticles(const Grid& grid, int particlesPerCell, std::uint64_t 
                             ++ax) // round-off must not put a particle on the upper face
                            if (x[ax] >= upper[ax])
                                x[ax] = std::nextafter(upper[ax], grid.origin()[ax]);
-                       p.push_back(x, Vec3::Zero(), mass);
+                       if (keep) p.push_back(x, Vec3::Zero(), mass);
                    });
     });
     return p;

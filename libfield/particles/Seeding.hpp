@@ -19,4 +19,11 @@ std::optional<Index3> seedingLattice(const Grid& grid, int particlesPerCell);
 ParticleSet seedParticles(const Grid& grid, int particlesPerCell, std::uint64_t seed, double rho,
                           const std::function<bool(const Vec3&)>& inside = {});
 
+// The particles seedParticles places in the cells of `cells` (a parallel run's slab), the same
+// ones in the same order: the random sequence is drawn for every cell before them too, so the
+// ranks' sets, concatenated in rank order, are the serial set.
+ParticleSet seedParticlesOfCells(const Grid& grid, const Box& cells, int particlesPerCell,
+                                 std::uint64_t seed, double rho,
+                                 const std::function<bool(const Vec3&)>& inside = {});
+
 } // namespace fieldkit

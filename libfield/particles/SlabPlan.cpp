@@ -13,7 +13,7 @@ constexpr std::size_t chunkSize = 1 << 16;
 int longestAxis(const StencilGrid& g) {
     int best = 2; // z first on ties: slabs along z are contiguous when sorted by cell
     for (int a : {1, 0})
-        if (g.axis[a].n > g.axis[best].n) best = a;
+        if (g.axis[a].heldNodes() > g.axis[best].heldNodes()) best = a;
     return best;
 }
 
@@ -25,21 +25,20 @@ SlabPlan planSlabs(const ParticleSet& p, const StencilGrid& grid) {
     SlabPlan plan;
     plan.axis = longestAxis(grid);
     const StencilAxis& ax = grid.axis[plan.axis];
-    int slabs = std::min(ax.n / SlabPlan::minThickness, SlabPlan::maxSlabs);
+    const int cells = ax.heldNodes(); // the grid's, or a slab window's (Stencil.hpp)
+    int slabs = std::min(cells / SlabPlan::minThickness, SlabPlan::maxSlabs);
     slabs -= slabs % 2;
     plan.slabs = std::max(slabs, 1);
     const int ns = plan.slabs;
 
     // Slab s covers cells [s n / S, (s + 1) n / S); slabOfCell inverts that.
-    std::vector<std::uint16_t> slabOfCell(std::size_t(ax.n));
+    std::vector<std::uint16_t> slabOfCell(static_cast<std::size_t>(cells));
     for (int s = 0; s < ns; ++s)
-        for (int c = int(std::int64_t(s) * ax.n / ns); c < int(std::int64_t(s + 1) * ax.n / ns);
+        for (int c = int(std::int64_t(s) * cells / ns); c < int(std::int64_t(s + 1) * cells / ns);
              ++c)
             slabOfCell[std::size_t(c)] = std::uint16_t(s);
     const double* x = p.x[std::size_t(plan.axis)].data();
-    auto slabOf = [&](std::size_t q) {
-        return slabOfCell[std::size_t(StencilAxis::cell(ax.coordinate(x[q])))];
-    };
+    auto slabOf = [&](std::size_t q) { return slabOfCell[std::size_t(ax.heldCell(x[q]))]; };
 
     // Count each chunk's particles per slab, noting whether slabs already come in order.
     const std::size_t chunks = (np + chunkSize - 1) / chunkSize;

@@ -13,6 +13,12 @@
 // - Positions: on a periodic axis any position is accepted and taken modulo the box; on a wall
 //   axis a position outside the box is treated as lying on the nearest face. NaN goes to the
 //   origin so that a bad particle cannot index out of bounds (its NaN values still propagate).
+// - Slab windows (parallel runs): a field holding a z slab with ghost planes is a window of
+//   nodes [first, first + count) of the global z numbering, numbered from 0 there. Positions are
+//   not wrapped along z (the ghost planes hold the planes across the slab faces, periodic images
+//   included); an entry outside the window is dropped like a wall entry and flags
+//   StencilGrid::outside, so a stencil beyond the ghosts is reported, never a wrong read.
+#include <atomic>
 #include <cmath>
 
 #include "core/Grid.hpp"
@@ -28,6 +34,9 @@ struct StencilAxis {
     int n = 1;
     bool periodic = true;
     bool wrapsOnce = true; // periodic with n >= 4: a footprint entry wraps at most once
+    bool window = false;   // a slab window along this axis (then periodic is false)
+    int first = 0;         // window: the global index of its node 0
+    int count = 0;         // window: its node count
 
     // s = (x - origin)/dx brought into [0, n) as described above.
     double coordinate(double x) const {
@@ -41,8 +50,23 @@ struct StencilAxis {
         }
         return s >= 0.0 ? s : 0.0; // also catches NaN
     }
+    // A window's s = (x - origin)/dx, unwrapped; far-off positions (and NaN) are held just
+    // outside the window, where their stencils are flagged.
+    double windowCoordinate(double x) const {
+        const double s = (x - origin) * invSpacing;
+        const double lo = first - 4.0, hi = first + count + 4.0;
+        return !(s > lo) ? lo : s < hi ? s : hi;
+    }
     // The cell holding s, for s from coordinate().
     static int cell(double s) { return int(s); }
+    // The nodes held (n, or a window's count), and the held node of the cell holding x (a
+    // window's clamped into it).
+    int heldNodes() const { return window ? count : n; }
+    int heldCell(double x) const {
+        if (!window) return cell(coordinate(x));
+        const int c = int(std::floor(windowCoordinate(x))) - first;
+        return c < 0 ? 0 : c >= count ? count - 1 : c;
+    }
     // The grid node of footprint entry i, or -1 when it is dropped (off a wall axis).
     int node(int i) const {
         if (periodic) {
@@ -56,6 +80,20 @@ struct StencilAxis {
 
 struct StencilGrid {
     StencilAxis axis[3];
+    std::atomic<bool>* outside = nullptr; // set when a window's stencil leaves it (windows only)
+
+    // A z window of `count` planes from global plane `first` (a slab field with its ghost
+    // planes); `outside` is set by any stencil that leaves it.
+    StencilGrid(const Grid& grid, int first, int count, std::atomic<bool>& outsideFlag)
+        : StencilGrid(grid) {
+        StencilAxis& z = axis[2];
+        z.window = true;
+        z.periodic = false;
+        z.wrapsOnce = false;
+        z.first = first;
+        z.count = count;
+        outside = &outsideFlag;
+    }
 
     explicit StencilGrid(const Grid& grid) {
         for (int a = 0; a < 3; ++a) {
@@ -81,14 +119,25 @@ struct Stencil {
     double offset[3][Width]; // x_i - x_p of each entry, unwrapped
 };
 
-// Fills st for a particle at (x, y, z). Gradient selects whether dw is computed.
-template <class Kernel, bool Gradient = false>
+// Fills st for a particle at (x, y, z). Gradient selects whether dw is computed; Window that g
+// has a slab window along z (StencilGrid(grid, first, count, outside)), so that the serial
+// instantiation carries no window code.
+template <class Kernel, bool Gradient = false, bool Window = false>
 inline void computeStencil(const StencilGrid& g, const double (&x)[3], Stencil<Kernel::width>& st) {
     constexpr int W = Kernel::width;
     for (int d = 0; d < 3; ++d) {
         const StencilAxis& ax = g.axis[d];
-        const double s = ax.coordinate(x[d]);
-        const int base = Kernel::base(s);
+        const bool windowAxis = Window && d == 2;
+        const double s = windowAxis ? ax.windowCoordinate(x[d]) : ax.coordinate(x[d]);
+        // Kernel::base truncates (s >= 0); a window's s may be negative: shift by floor(s)
+        // (s - floor(s) is exact), so t below is the same expression either way.
+        int base;
+        if (windowAxis) {
+            const double whole = std::floor(s);
+            base = Kernel::base(s - whole) + int(whole);
+        } else {
+            base = Kernel::base(s);
+        }
         const double t = s - 0.5 - base;
         st.base[d] = base;
         Kernel::weights(t, st.w[d]);
@@ -97,7 +146,18 @@ inline void computeStencil(const StencilGrid& g, const double (&x)[3], Stencil<K
             for (int a = 0; a < W; ++a) st.dw[d][a] *= ax.invSpacing;
         }
         for (int a = 0; a < W; ++a) st.offset[d][a] = (a - t) * ax.spacing;
-        if (ax.wrapsOnce) { // the common case, branch-free
+        if (windowAxis) {
+            for (int a = 0; a < W; ++a) {
+                int i = base + a - ax.first;
+                if (i < 0 || i >= ax.count) {
+                    i = i < 0 ? 0 : ax.count - 1;
+                    st.w[d][a] = 0.0;
+                    if constexpr (Gradient) st.dw[d][a] = 0.0;
+                    g.outside->store(true, std::memory_order_relaxed);
+                }
+                st.node[d][a] = i;
+            }
+        } else if (ax.wrapsOnce) { // the common case, branch-free
             const int first = base < 0 ? base + ax.n : base;
             for (int a = 0; a < W; ++a) {
                 const int i = first + a;

@@ -2,9 +2,13 @@
 // Particle-grid transfers of METHODS §2 (PIC, FLIP, the PIC/FLIP blend and APIC) over the
 // B-spline kernels of §1, with the footprint rules of particles/Stencil.hpp.
 //
-// Grid fields are cell-centred and must cover the whole grid (serial runs: interior == global);
-// their ghost layers are neither read nor written beyond being zeroed by particleToGrid, so call
-// fillPeriodicGhosts afterwards where a stencil needs them.
+// Grid fields are cell-centred and cover the whole grid (serial runs: interior == global; their
+// ghost layers are neither read nor written beyond being zeroed by particleToGrid, so call
+// fillPeriodicGhosts afterwards where a stencil needs them), or are a parallel run's z slab with
+// ghost planes (interior differs from the grid along z only): x and y wrap within the rank, z
+// reads and writes the ghost planes, and a footprint beyond them is a RunError. On a slab,
+// particleToGridMomentum writes the ghost planes (fold them with parallel::addGhostsToOwners, then
+// velocityFromMomentum), and gridToParticle reads them (parallel::fillGhosts first).
 //
 // Results are deterministic and independent of the thread count: particle-to-grid splits the
 // grid into fixed slabs along its longest axis, runs the even slabs and then the odd ones in
@@ -34,7 +38,8 @@ void particleToGridMomentum(const ParticleSet& p, KernelType kernel, bool withAf
 void particleToGrid(const ParticleSet& p, KernelType kernel, bool withAffine, ScalarField& gridMass,
                     VectorField& gridVelocity);
 
-// v_i = (mv)_i / m_i where m_i > 0, else 0. velocity may be the momentum field itself.
+// v_i = (mv)_i / m_i where m_i > 0, else 0, on the owned cells. velocity may be the momentum
+// field itself.
 void velocityFromMomentum(const ScalarField& gridMass, const VectorField& gridMomentum,
                           VectorField& gridVelocity);
 

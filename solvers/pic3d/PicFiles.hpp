@@ -1,5 +1,6 @@
 #pragma once
-// pic3d's time directories: fields.h5 (U, p) and particles.h5 (x, v, mass, and C for APIC).
+// pic3d's time directories: fields.h5 (U, p) and particles.h5 (x, v, mass, and C for APIC),
+// read by this rank's slab and written collectively under -parallel (serially the plain files).
 #include <cstdint>
 #include <filesystem>
 
@@ -8,6 +9,8 @@
 #include "case/Case.hpp"
 #include "io/FileMeta.hpp"
 #include "io/TimeDirectories.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/SlabDecomposition.hpp"
 
 namespace fieldkit::pic3d {
 
@@ -17,11 +20,15 @@ struct Start {
     bool seeded = false; // particles were seeded here (no particles.h5 in the start time)
 };
 
-// Reads the start time: U (and p) from fields.h5, particles from particles.h5 when present,
-// otherwise seeded from U. APIC particles without C get it from one grid-to-particle of U.
-Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry& start, State& s);
+// Reads the start time: U (and p) of this rank's slab from fields.h5, the slab's particles from
+// particles.h5 when present (written by any number of ranks), otherwise seeded from U in the
+// slab's cells (the serial seeding, split by slab). APIC particles without C get it from one
+// grid-to-particle of U. s lives on slabs.localGrid() (the whole grid serially).
+Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry& start, State& s,
+                    const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm);
 
+// Collective: the same files as a serial run, whatever the rank count.
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Case& c,
-                    const Settings& settings, const State& s);
+                    const State& s, const parallel::Communicator& comm);
 
 } // namespace fieldkit::pic3d

@@ -13,9 +13,11 @@ struct State {
     VectorField gridVelocityOld; // v_i^old: the particle-to-grid velocity, for FLIP
     ScalarField pressure;        // p from the projection
 
-    explicit State(const Grid& g)
-        : gridMass(g, 1, 0, "m"), gridVelocity(g, 3, 0, "U"), gridVelocityOld(g, 3, 0, "Uold"),
-          pressure(g, 1, 0, "p") {}
+    // g is the whole grid serially, this rank's slab grid under -parallel, where the transfer
+    // fields carry `ghosts` ghost planes (the kernels' reach across the slab faces).
+    explicit State(const Grid& g, int ghosts = 0)
+        : gridMass(g, 1, ghosts, "m"), gridVelocity(g, 3, ghosts, "U"),
+          gridVelocityOld(g, 3, ghosts, "Uold"), pressure(g, 1, 0, "p") {}
 };
 
 } // namespace fieldkit::pic3d

@@ -4,11 +4,26 @@
 #include <cmath>
 
 #include "core/Loop.hpp"
+#include "parallel/Halo.hpp"
+#include "parallel/ParticleMigration.hpp"
 
 namespace fieldkit::pic3d {
 
 void advectParticles(State& s, const Settings& settings, double dt) {
     advect(s.particles, settings.advection, dt, s.gridVelocity, settings.kernel);
+}
+
+void advectParticles(State& s, const Settings& settings, double dt,
+                     const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm) {
+    if (!comm.isParallel()) return advectParticles(s, settings, dt);
+    if (settings.advection == AdvectionScheme::forwardEuler) {
+        advect(s.particles, settings.advection, dt, s.gridVelocity, settings.kernel);
+    } else {
+        const VectorField u =
+            parallel::withGhosts(s.gridVelocity, advectionGhostPlanes, slabs, comm);
+        advect(s.particles, settings.advection, dt, u, settings.kernel);
+    }
+    parallel::migrateParticles(s.particles, slabs, comm); // advect wrapped them into the box
 }
 
 void transferToGrid(State& s, const Settings& settings) {
@@ -18,7 +33,23 @@ void transferToGrid(State& s, const Settings& settings) {
               s.gridVelocityOld.data());
 }
 
-void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt) {
+void transferToGrid(State& s, const Settings& settings, const parallel::SlabDecomposition& slabs,
+                    const parallel::Communicator& comm) {
+    if (!comm.isParallel()) return transferToGrid(s, settings);
+    const bool affine = settings.transfer == TransferScheme::apic;
+    particleToGridMomentum(s.particles, settings.kernel, affine, s.gridMass, s.gridVelocity);
+    parallel::addGhostsToOwners(s.gridMass, slabs, comm);
+    parallel::addGhostsToOwners(s.gridVelocity, slabs, comm);
+    velocityFromMomentum(s.gridMass, s.gridVelocity, s.gridVelocity);
+    // FLIP and the blend read v_i^old across the slab faces too.
+    if (settings.transfer == TransferScheme::flip || settings.transfer == TransferScheme::blend)
+        parallel::fillGhosts(s.gridVelocity, slabs, comm);
+    std::copy(s.gridVelocity.data(), s.gridVelocity.data() + s.gridVelocity.size(),
+              s.gridVelocityOld.data());
+}
+
+void applyForces(State& s, const PhysicalProperties& physics, const PicSpectral& spectral,
+                 double dt) {
     if (physics.g.squaredNorm() > 0) {
         auto v = s.gridVelocity.view();
         const auto m = s.gridMass.view();
@@ -28,21 +59,45 @@ void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral
                 for (int c = 0; c < 3; ++c) v(i, j, k, c) += dv[c];
         });
     }
-    if (physics.nu > 0) spectral->diffuse(s.gridVelocity, physics.nu, dt);
+    if (physics.nu > 0) {
+        if (spectral.slabs)
+            spectral.slabs->diffuse(s.gridVelocity, physics.nu, dt);
+        else
+            spectral.serial->diffuse(s.gridVelocity, physics.nu, dt);
+    }
 }
 
-void projectVelocity(State& s, const Settings& settings, Spectral* spectral, double rho,
+void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt) {
+    applyForces(s, physics, PicSpectral{spectral, nullptr}, dt);
+}
+
+void projectVelocity(State& s, const Settings& settings, const PicSpectral& spectral, double rho,
                      double dt) {
     if (settings.projection == Projection::none) return;
     const Derivative d = settings.projection == Projection::spectral
                              ? Derivative::spectral
                              : Derivative::centralDifference;
-    spectral->project(s.gridVelocity, s.pressure, rho, dt, d);
+    if (spectral.slabs)
+        spectral.slabs->project(s.gridVelocity, s.pressure, rho, dt, d);
+    else
+        spectral.serial->project(s.gridVelocity, s.pressure, rho, dt, d);
+}
+
+void projectVelocity(State& s, const Settings& settings, Spectral* spectral, double rho,
+                     double dt) {
+    projectVelocity(s, settings, PicSpectral{spectral, nullptr}, rho, dt);
 }
 
 void transferToParticles(State& s, const Settings& settings) {
     gridToParticle(s.particles, settings.kernel, settings.transfer, settings.flipRatio,
                    s.gridVelocity, s.gridVelocityOld);
+}
+
+void transferToParticles(State& s, const Settings& settings,
+                         const parallel::SlabDecomposition& slabs,
+                         const parallel::Communicator& comm) {
+    parallel::fillGhosts(s.gridVelocity, slabs, comm);
+    transferToParticles(s, settings);
 }
 
 namespace {
@@ -58,6 +113,11 @@ double maxParticleSpeedOverSpacing(const State& s, const Grid& g) {
     }
     return m;
 }
+
+std::optional<double> deltaTFromRate(double rate, std::optional<double> maxCo) {
+    if (!maxCo || !(rate > 0)) return std::nullopt;
+    return *maxCo / rate;
+}
 } // namespace
 
 // The Courant number of a particle is sum_a |v_a| dt / dx_a (the 3D advective limit).
@@ -67,9 +127,17 @@ double courantNumber(const State& s, const Grid& g, double dt) {
 
 std::optional<double> courantDeltaT(const State& s, const Grid& g, std::optional<double> maxCo) {
     if (!maxCo) return std::nullopt;
-    const double rate = maxParticleSpeedOverSpacing(s, g);
-    if (!(rate > 0)) return std::nullopt;
-    return *maxCo / rate;
+    return deltaTFromRate(maxParticleSpeedOverSpacing(s, g), maxCo);
+}
+
+double courantNumber(const State& s, const Grid& g, double dt, const parallel::Communicator& comm) {
+    return dt * comm.max(maxParticleSpeedOverSpacing(s, g));
+}
+
+std::optional<double> courantDeltaT(const State& s, const Grid& g, std::optional<double> maxCo,
+                                    const parallel::Communicator& comm) {
+    if (!maxCo) return std::nullopt;
+    return deltaTFromRate(comm.max(maxParticleSpeedOverSpacing(s, g)), maxCo);
 }
 
 } // namespace fieldkit::pic3d

@@ -1,0 +1,81 @@
+# pic3d with -parallel (issue 8): a random solenoidal flow with a uniform z drift on 16 x 16 x 15
+# cells (15 planes: slabs of 8 + 7 on 2 ranks, 5 + 5 + 5 on 3; the drift carries particles
+# across the slab faces, the periodic one included), quadratic kernel, 8 particles per cell,
+# to t = 0.5 at maxCo = 0.5. Mode `ranks`: run serially and under mpirun on 1, 2 and 3 ranks;
+# mode `restart`: written by 2 ranks to t = 0.25 and restarted on 3; mode `walls`: a box with
+# walls is refused under -parallel. U and p, the particles as a set, and every diagnostics.csv
+# column must equal the serial (uninterrupted) run's to round-off.
+#
+# Tolerance: the runs differ only in the order of floating-point operations: FFTW-MPI's
+# factorisation (each transform O(eps log2 N) relative), the order particle contributions are
+# added in (each rank's own particles, then the ghost planes folded in), and the ranks' partial
+# sums. A step does 20 transforms (projection with pressure 7, viscous factor 6, the
+# diagnostics' curl 6, one spare for the transfers' reordered sums), so the tolerance is
+# eps log2(N) x 20 x steps (2.2e-16 x 11.9 x 20 x steps).
+# Args: mpiexec TRANSFER ADVECTION NU MODE (e.g. flip rk2 0.02 ranks: rk2 samples the ghost-filled
+# grid velocity, nu > 0 the spectral viscous factor).
+set -eu
+mpiexec=$1 transfer=$2 advection=$3 nu=$4 mode=$5
+export PATH="$FIELDKIT_BIN:$PATH"
+PY=/usr/bin/python3
+compare="$PY $FIELDKIT_SOURCE/tests/integration/mpi/pic3d_compare.py"
+mpirun() { "$mpiexec" --allow-run-as-root --oversubscribe -np "$@"; }
+
+# make_case DIR TRANSFER ADVECTION NU
+make_case() {
+    local dir=$1
+    rm -rf "$dir" && mkdir -p "$dir/system" "$dir/constant"
+    printf 'application = pic3d\nendTime = 0.5\ndeltaT = 0.1\nmaxCo = 0.5\nwriteInterval = 0.25\n' > "$dir/system/controlDict"
+    printf 'fftwPlanner = estimate\nstartFrom = latestTime\n' >> "$dir/system/controlDict"
+    printf 'cells = 16 16 15\nlength = 6.283185307179586 6.283185307179586 5.890486225480862\n' \
+        > "$dir/system/meshDict"
+    printf 'nu = %s\n' "$4" > "$dir/constant/physicalProperties"
+    printf 'transfer = %s\nkernel = quadratic\nparticlesPerCell = 8\nadvection = %s\n' "$2" "$3" \
+        > "$dir/system/pic3dDict"
+    printf '[initial]\ntype = randomSolenoidal\nk0 = 2\nenergy = 0.5\nseed = 3\n' \
+        > "$dir/system/setFieldsDict"
+    setFields -case "$dir" > "$dir/log.setFields"
+    # The uniform drift w = 0.8 (divergence-free) carries particles across the slab faces.
+    $PY -c "import h5py; f = h5py.File('$dir/0/fields.h5', 'r+'); u = f['U']; a = u[...]; a[..., 2] += 0.8; u[...] = a"
+}
+
+
+if [ "$mode" = walls ]; then
+    dir="$FIELDKIT_SCRATCH/walls"
+    make_case "$dir" "$transfer" "$advection" "$nu"
+    printf 'projection = none\n' >> "$dir/system/pic3dDict"
+    printf 'cells = 16 16 15\nlength = 6.283185307179586 6.283185307179586 5.890486225480862\n[boundary]\nzmin = wall\nzmax = wall\n' > "$dir/system/meshDict"
+    if mpirun 2 pic3d -case "$dir" -parallel > "$dir/log" 2>&1; then
+        echo "FAIL: walls accepted with -parallel"; exit 1
+    fi
+    grep "system/meshDict" "$dir/log"
+    exit 0
+fi
+
+serial="$FIELDKIT_SCRATCH/serial"
+make_case "$serial" "$transfer" "$advection" "$nu"
+fresh() { rm -rf "$1" && cp -r "$serial" "$1"; }
+for n in 1 2 3; do fresh "$FIELDKIT_SCRATCH/np$n"; done
+fresh "$FIELDKIT_SCRATCH/restart"
+pic3d -case "$serial" > "$serial/log"
+last=$(ls "$serial" | grep -E '^[0-9.]+$' | sort -g | tail -1)
+steps=$($PY -c "import h5py; print(h5py.File('$serial/$last/fields.h5')['/'].attrs['step'])")
+tol=$($PY -c "import math; print(2.2e-16 * math.log2(16 * 16 * 15) * 20 * $steps)")
+echo "$transfer, advection $advection, nu $nu: last time $last, $steps steps, tolerance $tol"
+
+if [ "$mode" = ranks ]; then
+    for n in 1 2 3; do
+        dir="$FIELDKIT_SCRATCH/np$n"
+        mpirun "$n" pic3d -case "$dir" -parallel > "$dir/log"
+        grep -q "nProcs : $n rank" "$dir/log"
+        echo "== $n ranks"
+        $compare "$serial" "$dir" "$last" "$tol"
+    done
+else
+    echo "== written by 2 ranks to time 0.25, restarted on 3"
+    dir="$FIELDKIT_SCRATCH/restart"
+    mpirun 2 pic3d -case "$dir" -parallel --controlDict.endTime=0.25 > "$dir/log1"
+    mpirun 3 pic3d -case "$dir" -parallel > "$dir/log2"
+    grep -q "Starting from time 0.25 " "$dir/log2"
+    $compare "$serial" "$dir" "$last" "$tol"
+fi
