@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <time.h>
 
 #include "io/Csv.hpp"
 #include "io/ParallelTimeDirectory.hpp"
@@ -15,6 +16,14 @@
 #include "run/Signals.hpp"
 
 namespace fieldkit {
+
+namespace {
+double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+} // namespace
 
 io::TimeEntry findStartTime(const Case& c) {
     const auto& control = c.control();
@@ -56,6 +65,8 @@ SolverRun::SolverRun(const Case& c, std::string solver, Log& log,
 void SolverRun::startClock(double time, std::int64_t step) {
     clock_ = std::make_unique<TimeControl>(case_->control(), time, step);
     startStep_ = step;
+    loopStart_ = std::chrono::steady_clock::now();
+    loopCpuStart_ = processCpuSeconds();
     if (comm_.isRoot()) progress_ = std::make_unique<ProgressBar>(time, case_->control().endTime);
 }
 
@@ -68,6 +79,15 @@ io::FileMeta SolverRun::metaNow() const {
 }
 
 void SolverRun::writeTime(const FileWriter& writeFiles) {
+    const auto wallStart = std::chrono::steady_clock::now();
+    const double cpuStart = processCpuSeconds();
+    writeTimeFiles(writeFiles);
+    writeWall_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    writeCpu_ += processCpuSeconds() - cpuStart;
+}
+
+void SolverRun::writeTimeFiles(const FileWriter& writeFiles) {
     if (!comm_.isParallel()) {
         io::TimeDirectoryWriter writer(case_->dir(), clock_->time(),
                                        case_->control().timePrecision);
@@ -103,6 +123,21 @@ void SolverRun::reportStep(const std::string& summary, bool written) {
 
 namespace {
 
+// "Time loop: N steps in W s (writes w s), CPU C s over R ranks (writes c s); S s per step
+// without writes"; collective. CPU time is the process's, all threads, summed over the ranks.
+std::string timeLoopSummary(const parallel::Communicator& comm, std::int64_t steps, double wall,
+                            double cpu, double writeWall, double writeCpu) {
+    const double cpuAll = comm.sum(cpu), writeCpuAll = comm.sum(writeCpu);
+    const double writeWallMost = comm.max(writeWall);
+    std::ostringstream o;
+    o.precision(4);
+    o << "Time loop: " << steps << " steps in " << wall << " s (writes " << writeWallMost
+      << " s), CPU " << cpuAll << " s over " << comm.size() << " rank"
+      << (comm.size() > 1 ? "s" : "") << " (writes " << writeCpuAll << " s); "
+      << (steps > 0 ? (wall - writeWallMost) / double(steps) : 0.0) << " s per step without writes";
+    return o.str();
+}
+
 // "Communication per step and rank (mean/max over ranks): halo …, particles …, FFT
 // transposes …" for the kinds a run used; collective.
 std::string communicationSummary(const parallel::Communicator& comm, std::int64_t steps) {
@@ -130,6 +165,13 @@ void SolverRun::finish(const std::string& closing) {
     const std::string communication = comm_.isParallel() && clock_
                                           ? communicationSummary(comm_, clock_->step() - startStep_)
                                           : std::string();
+    const std::string timeLoop =
+        clock_ ? timeLoopSummary(
+                     comm_, clock_->step() - startStep_,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart_)
+                         .count(),
+                     processCpuSeconds() - loopCpuStart_, writeWall_, writeCpu_)
+               : std::string();
     if (!comm_.isRoot()) return;
     if (progress_) progress_->finish();
     // Serially the flag itself (as before: also a signal after the last step's check).
@@ -137,6 +179,7 @@ void SolverRun::finish(const std::string& closing) {
         log_->info("Stopped by signal: wrote time " +
                    io::timeName(clock_->time(), case_->control().timePrecision));
     if (!closing.empty()) log_->info(closing);
+    if (!timeLoop.empty()) log_->info(timeLoop);
     if (!communication.empty()) log_->info(communication);
     log_->executionTime();
     log_->end();

@@ -17,6 +17,8 @@
 
 #include "case/Case.hpp"
 #include "io/FileMeta.hpp"
+#include <chrono>
+
 #include "io/TimeDirectories.hpp"
 #include "parallel/Communicator.hpp"
 #include "run/Log.hpp"
@@ -60,6 +62,8 @@ public:
     void finish(const std::string& closing = {});
 
 private:
+    void writeTimeFiles(const FileWriter& writeFiles);
+
     const Case* case_;
     parallel::Communicator comm_;
     bool stopping_ = false; // what stopRequested() last returned
@@ -68,7 +72,11 @@ private:
     io::TimeEntry start_;
     bool restarted_ = false;
     std::unique_ptr<TimeControl> clock_;
+    // The time loop's clocks, from startClock: wall and process CPU time, and the part of
+    // both spent in writeTime, for finish's "Time loop" line (what scripts/scaling reads).
     std::int64_t startStep_ = 0;
+    std::chrono::steady_clock::time_point loopStart_;
+    double loopCpuStart_ = 0, writeWall_ = 0, writeCpu_ = 0;
     std::unique_ptr<ProgressBar> progress_;
 };
 
