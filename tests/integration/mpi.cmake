@@ -25,8 +25,8 @@ if(TARGET pic3d AND TARGET setFields)
   fieldkit_mpi_pic3d(restart_from_2_ranks_on_3_matches_serial apic rk2 0.02 restart)
   fieldkit_mpi_pic3d(parallel_walls_refused apic euler 0 walls)
 endif()
-# SIGTERM to one rank and to mpirun: one consistent time, every rank ends (lbm3d, vortex3d).
-foreach(solver lbm3d vortex3d)
+# SIGTERM to one rank and to mpirun: one consistent time, every rank ends (every solver).
+foreach(solver lbm3d vortex3d pic3d)
   fieldkit_integration_test(mpi_${solver}_sigterm mpi/sigterm_under_mpirun.sh TIMEOUT 180
                             ARGS ${MPIEXEC_EXECUTABLE} ${solver})
   set_tests_properties(mpi_${solver}_sigterm PROPERTIES LABELS mpi PROCESSORS 2)

@@ -6,8 +6,10 @@
 #    MPI's mpirun reports its own signal with exit status 1 even though the ranks exit 0, so
 #    the status is not checked; the log's "End" is rank 0's last line).
 # Either way the time directory is complete (no temporary left), its fields.h5 holds the time
-# and step of its name and the solver's datasets, and diagnostics.csv ends at that time.
-# Args: mpiexec solver (vortex3d: a ring, method covector; lbm3d: lbm3d_make_case.py's walls case).
+# and step of its name and the solver's datasets (pic3d: and particles.h5 the same time and
+# step), and diagnostics.csv ends at that time.
+# Args: mpiexec solver (vortex3d: a ring, method covector; lbm3d: lbm3d_make_case.py's walls case;
+# pic3d: APIC on the 3D Taylor-Green vortex, 16^3 cells).
 set -eu
 mpiexec=$1
 solver=$2
@@ -26,6 +28,18 @@ makeSolverCase() { # $1: case directory; a run far longer than the test waits
         overrides="--controlDict.endTime=1e6 --controlDict.writeInterval=1e6"
         overrides="$overrides --lbm3dDict.diagnosticsInterval=1"
         datasets="U rho f" ;;
+    pic3d)
+        rm -rf "$1"
+        mkdir -p "$1/system" "$1/constant"
+        printf 'application = pic3d\nendTime = 1000\ndeltaT = 1\nmaxCo = 0.5\nwriteInterval = 1000\nfftwPlanner = estimate\n' \
+            > "$1/system/controlDict"
+        printf 'cells = 16 16 16\nlength = 6.283185307179586 6.283185307179586 6.283185307179586\n' \
+            > "$1/system/meshDict"
+        printf 'nu = 0.01\n' > "$1/constant/physicalProperties"
+        printf 'transfer = apic\ndiagnosticsInterval = 1\n' > "$1/system/pic3dDict"
+        printf '[initial]\ntype = taylorGreen3D\nU0 = 1\n' > "$1/system/setFieldsDict"
+        "$FIELDKIT_BIN/setFields" -case "$1" > "$1/setFields.log"
+        datasets="U p" ;;
     esac
 }
 run() { # $1: case, $2: rank | mpirun
@@ -67,6 +81,9 @@ with h5py.File(f"{case}/{times[1]}/fields.h5", "r") as f:
     t, step = float(f.attrs["time"]), int(f.attrs["step"])
     assert datasets <= set(f.keys()), f"{sorted(f.keys())} lacks some of {sorted(datasets)}"
 assert f"{t:.6g}" == times[1], f"fields.h5 time {t} in {times[1]}"  # timePrecision 6
+if os.path.exists(f"{case}/{times[1]}/particles.h5"):
+    with h5py.File(f"{case}/{times[1]}/particles.h5", "r") as f:
+        assert (float(f.attrs["time"]), int(f.attrs["step"])) == (t, step), "particles.h5 time"
 rows = [l for l in open(f"{case}/postProcessing/diagnostics.csv") if not l[0] in "#t"]
 last = float(rows[-1].split(",")[0])
 print(f"stopped at time {t} (step {step}); last diagnostics row at {last}")
