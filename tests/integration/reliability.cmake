@@ -14,6 +14,9 @@ if(TARGET pic3d AND TARGET lbm3d AND TARGET vortex3d AND TARGET setFields
 endif()
 if(TARGET pic3d AND TARGET setFields)
   fieldkit_integration_test(pic3d_signals_and_kills reliability/pic3d_signals.sh TIMEOUT 300)
+  # fields.h5 through h5ls/h5dump (filters, superblock, shapes) and the log's lines.
+  fieldkit_integration_test(fields_h5_readable_by_hdf5_tools_and_log_is_openfoam_style
+                            reliability/h5_tools_and_log.sh TIMEOUT 60)
 endif()
 if(TARGET lbm3d AND TARGET fieldDiagnostics AND TARGET toVTK)
   fieldkit_integration_test(libhdf5_damaged_attribute_no_crash reliability/libhdf5_regressions.sh TIMEOUT 400)

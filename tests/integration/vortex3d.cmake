@@ -15,6 +15,9 @@ endforeach()
 fieldkit_integration_test(vortex3d_abcViscous_vic_pse vortex3d/abcViscous.sh TIMEOUT 120
                           ARGS vic pse)
 fieldkit_integration_test(vortex3d_badInput vortex3d/badInput.sh TIMEOUT 60)
+# Restart under fftwPlanner = measure: the wisdom file is written, reused, and the run exact.
+fieldkit_integration_test(vortex3d_restart_under_fftw_measure_is_bit_identical
+                          vortex3d/restartMeasure.sh TIMEOUT 60)
 # Validation runs (label long; measured cost and results in docs/validation/vortex3d.md).
 # The ring at the issue's resolution: δ₀ = 3 dx, R = 8 δ₀, L = 8R: 192³.
 fieldkit_integration_test(vortex3d_vortexRing_covector vortex3d/vortexRing.sh LONG TIMEOUT 14400

@@ -66,6 +66,12 @@ TEST(Dictionary, UnknownKeyNamesFileLineKeyAndSuggestion) {
                    {"system/controlDict:2", "unknown key 'endtime'", "did you mean 'endTime'"});
 }
 
+// Boost would otherwise guess "endTi" as endTime; in a file an abbreviation is an unknown key.
+TEST(Dictionary, AbbreviatedKeyInFileIsUnknownWithSuggestion) {
+    expectMentions(errorOf("application = pic3d\nendTi = 5\n"),
+                   {"system/controlDict:2", "unknown key 'endTi'", "did you mean 'endTime'"});
+}
+
 TEST(Dictionary, MisspeltSectionNamesTheSection) {
     expectMentions(errorOf("application = pic3d\nendTime = 1\n[boundry.zmax]\nkind = wall\n"),
                    {"system/controlDict:3", "unknown section [boundry.zmax]", "boundary.zmax"});
