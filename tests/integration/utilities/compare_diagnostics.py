@@ -10,8 +10,10 @@ come from seeded particles that no file holds) there must be a solver row at the
 |a - b| <= 1e-12 max(|a|, |b|, s), where s is the column's natural magnitude (mass M, momentum
 M U, angular momentum M U L, energy U^2, enstrophy U^2/dx^2, helicity U^2/dx, divergence U/dx,
 with U = sqrt(2 E)), so that quantities that are zero up to round-off (helicity of a
-Taylor-Green flow) are compared at the round-off of the terms they are summed from. The headers
-must be identical (the METHODS 6 names), and at least N rows must have been compared.
+Taylor-Green flow) are compared at the round-off of the terms they are summed from. The columns
+compared are those both files have: fieldDiagnostics' header (the METHODS 6 names) must be the
+start of the solver's, which may append columns of its own (vortex3d's dissipationFromEnergy and
+centroid_x/y/z, which no single time directory determines). At least N rows must be compared.
 """
 import argparse
 import glob
@@ -46,8 +48,10 @@ def main():
     solver_comments, solver_header, solver_rows = read_csv(os.path.join(post, "diagnostics.csv"))
     comments, header, rows = read_csv(os.path.join(post, "fieldDiagnostics.csv"))
     failures = []
-    if header != solver_header:
-        failures.append(f"headers differ: {header} vs {solver_header}")
+    if header != solver_header[:len(header)]:
+        failures.append(f"fieldDiagnostics' header {header} is not the start of the solver's "
+                        f"{solver_header}")
+    solver_only = solver_header[len(header):]
     if comments != solver_comments:
         failures.append("the definitions comment lines differ")
     some_fields = sorted(glob.glob(os.path.join(o.case, "*", "fields.h5")))[0]
@@ -85,8 +89,9 @@ def main():
         failures.append(f"only {compared} rows compared, expected at least {o.min_rows}")
     for f in failures:
         print("FAIL:", f)
-    print(f"compare_diagnostics: {compared} rows compared, largest relative difference "
-          f"{worst:.3g}, {len(failures)} failures")
+    print(f"compare_diagnostics: {compared} rows of {len(header) - 1} columns compared "
+          f"(solver-only columns not compared: {' '.join(solver_only) or 'none'}), largest "
+          f"relative difference {worst:.3g}, {len(failures)} failures")
     return 1 if failures else 0
 
 
