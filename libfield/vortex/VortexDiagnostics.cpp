@@ -8,42 +8,6 @@
 
 namespace fieldkit::vortex {
 
-double EnergyRate::add(double t, double E) {
-    double rate = std::numeric_limits<double>::quiet_NaN();
-    if (t_.size() == 2) {
-        const double h1 = t - t_[1], h2 = t_[1] - t_[0];
-        rate = -(E * (2 * h1 + h2) / (h1 * (h1 + h2)) - e_[1] * (h1 + h2) / (h1 * h2) +
-                 e_[0] * h1 / (h2 * (h1 + h2)));
-    } else if (t_.size() == 1) {
-        rate = -(E - e_[0]) / (t - t_[0]);
-    }
-    t_.push_back(t);
-    e_.push_back(E);
-    if (t_.size() > 2) {
-        t_.erase(t_.begin());
-        e_.erase(e_.begin());
-    }
-    return rate;
-}
-
-std::vector<double> EnergyRate::history() const {
-    std::vector<double> h;
-    for (std::size_t n = 0; n < t_.size(); ++n) {
-        h.push_back(t_[n]);
-        h.push_back(e_[n]);
-    }
-    return h;
-}
-
-void EnergyRate::restore(const std::vector<double>& history) {
-    t_.clear();
-    e_.clear();
-    for (std::size_t n = 0; n + 1 < history.size(); n += 2) {
-        t_.push_back(history[n]);
-        e_.push_back(history[n + 1]);
-    }
-}
-
 Vec3 CentroidTracker::update(const VectorField& omega, const parallel::Communicator& comm) {
     const Grid& g = omega.grid();
     const auto w = omega.view();

@@ -6,27 +6,13 @@
 
 #include "core/Field.hpp"
 #include "core/Vec3.hpp"
+#include "diagnostics/EnergyRate.hpp"
 #include "parallel/Communicator.hpp"
 #include "vortex/VortexSpectral.hpp"
 
 namespace fieldkit::vortex {
 
-// −dE/dt at the newest sample from the samples (t, E) so far: with samples n−2, n−1, n
-// (h1 = t_n − t_{n−1}, h2 = t_{n−1} − t_{n−2}) the second-order one-sided difference
-//   E'(t_n) ≈ E_n (2h1 + h2)/(h1 (h1 + h2)) − E_{n−1} (h1 + h2)/(h1 h2) + E_{n−2} h1/(h2 (h1 +
-//   h2)),
-// with two samples the first-order (E_n − E_{n−1})/h1, with one NaN.
-class EnergyRate {
-public:
-    // Adds the sample (t, E) and returns −dE/dt at t.
-    double add(double t, double E);
-    // The last two samples as (t, E, t, E), oldest first, for a restart (empty, 2 or 4 values).
-    std::vector<double> history() const;
-    void restore(const std::vector<double>& history);
-
-private:
-    std::vector<double> t_, e_; // at most the last two samples
-};
+using EnergyRate = fieldkit::EnergyRate; // libfield/diagnostics/EnergyRate.hpp
 
 // The |ω|-weighted centroid c = Σ|ω_i| x_i / Σ|ω_i| with separations x_i − c taken as minimum
 // images about c itself (fixed-point iteration from the previous centroid, or at first from

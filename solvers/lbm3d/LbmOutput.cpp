@@ -30,7 +30,8 @@ Output::Output(const Case& c, const Setup& s, bool obstacles,
                                                               mpiWisdomFile(c.fftwWisdomFile()));
     if (!comm.isRoot()) return;
     diagnostics_ =
-        std::make_unique<DiagnosticsCsv>(c.postProcessing() / "diagnostics.csv", c.grid(), false);
+        std::make_unique<DiagnosticsCsv>(c.postProcessing() / "diagnostics.csv", c.grid(), false,
+                                         std::vector<std::string>{"dissipationFromEnergy"});
     if (obstacles)
         forces_ = std::make_unique<io::CsvWriter>(
             c.postProcessing() / "forces.csv", forceColumns(s),
@@ -84,6 +85,10 @@ Diagnostics Output::slabDiagnostics() {
     return d;
 }
 
+void Output::continueEnergyHistory() {
+    energyRate_.restoreFromCsv(case_->postProcessing() / "diagnostics.csv", comm_);
+}
+
 Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBoltzmann& lbm) {
     physicalFields(lbm, setup_->units, rho_, U_, nullptr);
     Diagnostics d;
@@ -122,7 +127,8 @@ Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBol
     if (d.kineticEnergy > 0.5 * cs2)
         throw RunError(when + ": runaway kinetic energy " + std::to_string(d.kineticEnergy) +
                        " above c_s^2/2 = " + std::to_string(0.5 * cs2) + hint);
-    if (diagnostics_) diagnostics_->write(time, d);
+    const double rate = energyRate_.add(time, d.kineticEnergy); // on every rank alike
+    if (diagnostics_) diagnostics_->write(time, d, {rate});
     if (forces_) {
         std::vector<double> row{time, force[0], force[1], force[2]};
         if (setup_->referenceVelocity) {

@@ -7,6 +7,7 @@
 
 #include "LbmSetup.hpp"
 #include "diagnostics/DiagnosticsCsv.hpp"
+#include "diagnostics/EnergyRate.hpp"
 #include "io/Csv.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/SlabDecomposition.hpp"
@@ -25,6 +26,8 @@ public:
     // finite, the mass is not positive or the mean speed exceeds the lattice speed of sound, or
     // a density is negative (a blow-up).
     Diagnostics sample(double time, std::int64_t step, const lbm::LatticeBoltzmann& lbm);
+    // On a restart: −dE/dt continues from the CSV's rows up to the start time (collective).
+    void continueEnergyHistory();
     void flush();
 
 private:
@@ -39,6 +42,7 @@ private:
     std::unique_ptr<DistributedSpectral> slabSpectral_; // the same with -parallel
     std::unique_ptr<DiagnosticsCsv> diagnostics_;       // rank 0's
     std::unique_ptr<io::CsvWriter> forces_;             // rank 0's
+    EnergyRate energyRate_; // dissipationFromEnergy, −dE/dt (METHODS §6)
     ScalarField rho_;
     VectorField U_;
 };

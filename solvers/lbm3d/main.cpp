@@ -86,7 +86,10 @@ int runLbm3d(const CommandLine& commandLine, const parallel::Communicator& comm)
 
     Output output(lcase, setup, obstacles, slabs, comm);
     Diagnostics d;
-    if (!run.restarted()) d = output.sample(run.clock().time(), run.clock().step(), *lbm);
+    if (!run.restarted())
+        d = output.sample(run.clock().time(), run.clock().step(), *lbm);
+    else
+        output.continueEnergyHistory();
 
     const auto loopStart = std::chrono::steady_clock::now();
     std::int64_t steps = 0;

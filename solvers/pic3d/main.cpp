@@ -14,6 +14,7 @@
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
 #include "diagnostics/DiagnosticsCsv.hpp"
+#include "diagnostics/EnergyRate.hpp"
 #include "parallel/RankMain.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "particles/Kernels.hpp"
@@ -131,13 +132,20 @@ int runPic3d(const CommandLine& commandLine, const parallel::Communicator& comm)
     }
     log.info("");
 
+    const auto csvPath = pcase.postProcessing() / "diagnostics.csv";
     std::unique_ptr<DiagnosticsCsv> diagnostics; // rank 0's
     if (comm.isRoot())
-        diagnostics = std::make_unique<DiagnosticsCsv>(pcase.postProcessing() / "diagnostics.csv",
-                                                       grid, false);
+        diagnostics = std::make_unique<DiagnosticsCsv>(
+            csvPath, grid, false, std::vector<std::string>{"dissipationFromEnergy"});
+    EnergyRate energyRate; // −dE/dt from the rows so far (METHODS §6)
+    if (run.restarted()) energyRate.restoreFromCsv(csvPath, comm);
+    auto writeRow = [&](const Diagnostics& row) {
+        const double rate = energyRate.add(run.clock().time(), row.kineticEnergy);
+        if (diagnostics) diagnostics->write(run.clock().time(), row, {rate});
+    };
     Diagnostics d = diagnosticsOf(s, pcase, settings, spectral, slabs, comm);
     const double initialEnergy = d.kineticEnergy;
-    if (!run.restarted() && diagnostics) diagnostics->write(run.clock().time(), d);
+    if (!run.restarted()) writeRow(d);
 
     while (run.clock().running()) {
         const double dt = run.clock().deltaT(courantDeltaT(s, grid, pcase.control().maxCo, comm));
@@ -163,7 +171,7 @@ int runPic3d(const CommandLine& commandLine, const parallel::Communicator& comm)
         if (sample) {
             d = diagnosticsOf(s, pcase, settings, spectral, slabs, comm);
             checkHealthy(d, initialEnergy, run, courant);
-            if (diagnostics) diagnostics->write(run.clock().time(), d);
+            writeRow(d);
         }
         if (writeNow) {
             if (diagnostics) diagnostics->flush();

@@ -45,7 +45,13 @@ for name in ("diagnostics.csv", "forces.csv"):
         sys.exit(f"{name}: columns or rows differ ({a.shape} vs {b.shape})")
     col = {c: i for i, c in enumerate(ha)}
     for c, i in col.items():
-        if name == "diagnostics.csv" and c.startswith(("momentum", "angularMomentum")):
+        if not np.array_equal(np.isnan(a[:, i]), np.isnan(b[:, i])):
+            sys.exit(f"{name} {c}: NaN in different rows")
+        ok = ~np.isnan(a[:, i])  # dissipationFromEnergy's first row
+        if c == "dissipationFromEnergy":
+            # a difference quotient of kineticEnergy over the sample spacing h: E / h's round-off
+            scale = np.max(a[:, col["kineticEnergy"]]) / np.min(np.diff(a[:, 0]))
+        elif name == "diagnostics.csv" and c.startswith(("momentum", "angularMomentum")):
             mass = np.max(np.abs(a[:, col["mass"]]))
             speed = np.sqrt(2 * np.max(a[:, col["kineticEnergy"]]))
             scale = mass * speed * (1 if c.startswith("momentum") else mass ** (1 / 3))
@@ -53,7 +59,7 @@ for name in ("diagnostics.csv", "forces.csv"):
             scale = np.max(np.abs(a[:, 1:4]))
         else:
             scale = np.max(np.abs(a[:, i]))
-        d = np.max(np.abs(a[:, i] - b[:, i])) / max(scale, 1e-300)
+        d = np.max(np.abs(a[ok, i] - b[ok, i])) / max(scale, 1e-300) if ok.any() else 0.0
         worst = max(worst, d)
 print(f"diagnostics.csv, forces.csv: largest relative difference {worst:.3g} (tolerance {tol:.3g})")
 sys.exit(0 if worst <= tol else 1)

@@ -75,7 +75,14 @@ with h5py.File(f"{ref}/{time}/fields.h5", "r") as a:
 dx = length / max(cells)
 for name, c in col.items():
     x, y = ra[:, c], rb[:, c]
-    if name.startswith("momentum"):
+    if not np.array_equal(np.isnan(x), np.isnan(y)):
+        sys.exit(f"diagnostics.csv {name}: NaN in different rows")
+    ok = ~np.isnan(x)  # dissipationFromEnergy's first row
+    x, y = x[ok], y[ok]
+    if name == "dissipationFromEnergy":
+        # a difference quotient of kineticEnergy over the sample spacing h: the round-off of E / h
+        scale = float(np.max(ra[:, col["kineticEnergy"]])) / float(np.min(np.diff(ra[:, 0])))
+    elif name.startswith("momentum"):
         scale = mass * speed
     elif name.startswith("angularMomentum"):
         scale = mass * speed * length
