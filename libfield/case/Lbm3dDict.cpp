@@ -19,6 +19,10 @@ DictionarySchema lbm3dDictSchema() {
     s.choice("streaming", {"twoLattice", "inPlace"}, "twoLattice",
              "population storage: two buffers, or one (in place, the AA pattern: half the memory, "
              "the same results bit for bit)");
+    s.choice("obstacleBoundary", {"halfwayBounceBack", "bouzidi"}, "halfwayBounceBack",
+             "links into obstacles: half-way bounce-back (the wall midway between the nodes), or "
+             "Bouzidi's linear interpolated bounce-back with the wall where the start time's "
+             "solidDistance (setFields) crosses zero");
     s.optional<int>("diagnosticsInterval", 100,
                     "steps between rows of postProcessing/diagnostics.csv and forces.csv",
                     atLeast(1));

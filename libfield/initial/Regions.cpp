@@ -1,6 +1,8 @@
 #include "initial/Regions.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/Loop.hpp"
 
@@ -19,6 +21,29 @@ bool Region::contains(const Vec3& x) const {
     }
     }
     return false;
+}
+
+double Region::signedDistance(const Vec3& x) const {
+    // Distance to an axis-aligned box of half sizes h from the offset d to its centre.
+    const auto boxDistance = [](const auto& d, const auto& h) {
+        const auto e = (d.abs() - h).eval();
+        return e.max(0.0).matrix().norm() + std::min(e.maxCoeff(), 0.0);
+    };
+    switch (shape) {
+    case RegionShape::box: {
+        const Vec3 mid = 0.5 * (min + max), half = 0.5 * (max - min);
+        return boxDistance((x - mid).array(), half.array());
+    }
+    case RegionShape::sphere: return (x - centre).norm() - radius;
+    case RegionShape::cylinder: {
+        const Vec3 d = x - centre;
+        const double along = d.dot(axis);
+        const double radial = (d - along * axis).norm();
+        if (!length) return radial - radius;
+        return boxDistance(Eigen::Array2d(radial, along), Eigen::Array2d(radius, *length / 2));
+    }
+    }
+    return 0;
 }
 
 void applyRegionVelocity(const std::vector<Region>& regions, VectorField& U) {
@@ -43,6 +68,25 @@ Field<std::uint8_t> solidMask(const std::vector<Region>& regions, const Grid& gr
         });
     }
     return solid;
+}
+
+std::optional<ScalarField> solidDistance(const std::vector<Region>& regions, const Grid& grid) {
+    const bool anySolid = std::any_of(regions.begin(), regions.end(),
+                                      [](const Region& r) { return r.solid == true; });
+    if (!anySolid) return std::nullopt;
+    ScalarField d(grid, 1, 0, "solidDistance");
+    auto v = d.view();
+    parallelFor(d.interior(), [&](int i, int j, int k) {
+        const Vec3 x = grid.cellCentre(i, j, k);
+        double distance = std::numeric_limits<double>::infinity();
+        for (const auto& r : regions) {
+            if (!r.solid) continue;
+            const double dr = r.signedDistance(x);
+            distance = *r.solid ? std::min(distance, dr) : std::max(distance, -dr);
+        }
+        v(i, j, k) = distance;
+    });
+    return d;
 }
 
 bool seededAt(const Vec3& x, bool everywhere, const std::vector<Region>& regions) {

@@ -29,6 +29,9 @@ struct Region {
     std::optional<bool> seedParticles;
 
     bool contains(const Vec3& x) const;
+    // The signed distance from x to the shape's surface: negative inside, exact for all three
+    // shapes (a box's and a finite cylinder's measured to their nearest face, edge or corner).
+    double signedDistance(const Vec3& x) const;
 };
 
 // U = region U in the cells inside each region that sets one.
@@ -36,6 +39,12 @@ void applyRegionVelocity(const std::vector<Region>& regions, VectorField& U);
 
 // 1 in the cells the last region containing them marks solid, 0 elsewhere.
 Field<std::uint8_t> solidMask(const std::vector<Region>& regions, const Grid& grid);
+
+// The signed distance to the solid of the regions at each cell centre (negative in solids), the
+// regions combined in file order as the mask is (solid: the union, min(d, d_r); solid = false:
+// the region carved out, max(d, −d_r)); empty if no region sets solid = true. lbm3d's
+// interpolated bounce-back places the wall where it crosses zero along each link.
+std::optional<ScalarField> solidDistance(const std::vector<Region>& regions, const Grid& grid);
 
 // Whether a point (a cell centre) is seeded: `everywhere` ([initial] seedParticles) unless the
 // last region containing it that says otherwise.

@@ -121,6 +121,7 @@ StartState makeStartState(const SetFieldsSpec& spec, const Grid& grid,
 
     if (application == "lbm3d") {
         s.solid = solidMask(spec.regions, grid);
+        s.solidDistance = solidDistance(spec.regions, grid);
         const auto solid = s.solid->view();
         auto u = s.U.view();
         parallelFor(grid.global(), [&](int i, int j, int k) {

@@ -6,7 +6,8 @@
 //   shearLayer by the Poisson equation on a periodic box, rigidRotation zero);
 // - vortex3d: omega = ∇ × U (spectral on a periodic box) and one particle per cell at its
 //   centre with alpha = ω ΔV, mass = ρ ΔV, v = U;
-// - lbm3d: the solid mask of the regions, with U = 0 inside solids;
+// - lbm3d: the solid mask of the regions, with U = 0 inside solids, and their signed distance
+//   (for interpolated bounce-back) where a region is solid;
 // - pic3d: particles seeded on pic3dDict's lattice where seededAt says, with the condition's
 //   velocity at each particle's position (pointwise conditions) or interpolated with pic3dDict's
 //   kernel (vortexRing, randomSolenoidal), then region U inside regions; no C (pic3d makes it).
@@ -46,6 +47,7 @@ struct StartState {
     PressureKind pressure = PressureKind::zero;
     std::optional<VectorField> omega;          // vortex3d
     std::optional<Field<std::uint8_t>> solid;  // lbm3d
+    std::optional<ScalarField> solidDistance;  // lbm3d, where a region sets solid
     std::optional<ParticleSet> particles;      // pic3d, vortex3d
     bool particleVelocityInterpolated = false; // pic3d with a grid-defined condition
 };

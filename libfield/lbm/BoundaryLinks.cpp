@@ -13,6 +13,13 @@ int faceCrossed(int axis, int x, int n) { return x < 0 ? 2 * axis : x >= n ? 2 *
 
 bool moving(BoundaryKind k) { return k == BoundaryKind::movingWall || k == BoundaryKind::inlet; }
 
+// The fraction of the link from a fluid node (signed distance d_fluid) to a solid one (d_solid)
+// at which the distance crosses zero, linearly; ½ where the two disagree with the mask.
+double wallFraction(double dFluid, double dSolid) {
+    if (!(dFluid > 0) || !(dSolid <= 0)) return 0.5;
+    return dFluid / (dFluid - dSolid);
+}
+
 } // namespace
 
 BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
@@ -24,11 +31,27 @@ BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layou
 
 BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
                                  const LatticeFaces& faces, const Field<std::uint8_t>* solid,
-                                 LinkStep step, const SlabFrame& frame) {
+                                 LinkStep step, const SlabFrame& frame,
+                                 const Field<double>* distance) {
     const bool local = step == LinkStep::afterLocal;
     BoundaryLinks links;
     const Index3 n = frame.cells;
     const int z0 = frame.z0, planes = layout.cells[2];
+    // Whether node t (z global, at most one plane beyond the slab) is a fluid node whose slots
+    // the link passes can read: inside, across periodic faces (wrapped) or across a halo face
+    // (the mask's ghost plane), not beyond a wall, inlet or outlet.
+    const auto fluidAt = [&](Index3 t) {
+        const int kl = t[2] - z0;
+        const int side = kl < 0 ? 0 : kl >= planes ? 1 : -1;
+        const bool halo = side >= 0 && frame.halo[std::size_t(side)];
+        for (int a = 0; a < 3; ++a) {
+            if ((a == 2 && halo) || (t[a] >= 0 && t[a] < n[a])) continue;
+            if (faces[std::size_t(faceCrossed(a, t[a], n[a]))].kind != BoundaryKind::periodic)
+                return false;
+            t[a] = (t[a] + n[a]) % n[a];
+        }
+        return !isSolid(solid, t[0], t[1], t[2]);
+    };
     for (int k = 0; k < planes; ++k)
         for (int j = 0; j < n[1]; ++j) {
             int i = 0;
@@ -95,7 +118,24 @@ BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layou
                         }
                         links.copies.push_back({from, to, add});
                     } else if (isSolid(solid, image[0], image[1], image[2])) {
-                        links.solids.push_back({from, to, q});
+                        SolidLink link{from, to, q};
+                        if (distance) {
+                            const double delta =
+                                wallFraction((*distance)(i, j, z0 + k),
+                                             (*distance)(image[0], image[1], image[2]));
+                            // f_q̄*(x_b) and f_q*(x_b − c_q): after a push in (x_b − c_q, q̄) and
+                            // (x_b, q); after a local sweep the other way round.
+                            const std::int64_t behind = own - layout.shift(c);
+                            const std::int64_t self = q * layout.stride + node;
+                            if (delta >= 0.5) {
+                                link.a = 1 / (2 * delta);
+                                link.other = local ? self : behind;
+                            } else if (fluidAt({i - c[0], j - c[1], z0 + k - c[2]})) {
+                                link.a = 2 * delta;
+                                link.other = local ? behind : self;
+                            }
+                        }
+                        links.solids.push_back(link);
                     } else if (halo) {
                         links.haloSend[std::size_t(side)].push_back(from);
                     } else if (periodicOnly) {

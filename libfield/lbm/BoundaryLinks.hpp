@@ -6,6 +6,14 @@
 //  - periodic: the ghost slot is copied to the node's periodic image;
 //  - wall, movingWall, inlet (velocity bounce-back), solid: half-way bounce-back
 //    f_q̄(x_b, t+1) = f_q*(x_b, t) − 2 w_q ρ_w (c_q·u_w)/c_s², ρ_w = 1 (the lattice reference);
+//  - solid with the obstacle's signed distance d given: interpolated bounce-back (Bouzidi,
+//    Firdaouss & Lallemand 2001, linear), the wall where d crosses zero along the link, at the
+//    fraction δ = d(x_b)/(d(x_b) − d(x_b + c_q)) of it from x_b:
+//      δ < ½: f_q̄(x_b, t+1) = 2δ f_q*(x_b) + (1 − 2δ) f_q*(x_b − c_q),
+//      δ ≥ ½: f_q̄(x_b, t+1) = f_q*(x_b)/(2δ) + (1 − 1/(2δ)) f_q̄*(x_b);
+//    δ = ½ is half-way bounce-back. Where x_b − c_q is not a fluid node (a gap one node wide, or
+//    beyond a wall face) δ < ½ falls back to half-way bounce-back; where the mask and d disagree
+//    (d(x_b) ≤ 0 or d(x_b + c_q) > 0) δ is ½.
 //  - outlet (pressure anti-bounce-back): f_q̄(x_b, t+1) = −f_q*(x_b, t)
 //    + 2 w_q ρ_w [1 + (c_q·u)²/(2c_s⁴) − u·u/(2c_s²)], ρ_w the outlet density and u the
 //    velocity of x_b before the collision.
@@ -15,8 +23,10 @@
 // are outlets. So every link through a moving lid carries the lid's velocity and the tangential
 // lid keeps the mass to round-off. A link that crosses only periodic faces and ends on a solid
 // node is a solid link. Every fixup reads a slot the kernel wrote and writes one it did not, so
-// the passes are order-independent. In-place (AA) streaming uses these links after its odd
-// (push-like) sweep and the LinkStep::afterLocal variant below after its even sweep.
+// the passes are order-independent, except that interpolated solid links read f_q*(x_b − c_q)
+// where a periodic copy or the halo exchange puts it, so the solid pass runs last. In-place (AA)
+// streaming uses these links after its odd (push-like) sweep and the LinkStep::afterLocal variant
+// below after its even sweep.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -41,10 +51,13 @@ struct CopyLink {
     std::int64_t from, to;
     double add;
 };
-// A bounce-back link on an obstacle: its momentum exchange is c_q (dst[from] + dst[to]).
+// A bounce-back link on an obstacle, dst[to] = a dst[from] + (1 − a) dst[other] (half-way:
+// a = 1, other unused); its momentum exchange is c_q (dst[from] + dst[to]).
 struct SolidLink {
     std::int64_t from, to;
     int q;
+    double a = 1;
+    std::int64_t other = 0;
 };
 // Anti-bounce-back: dst[to] = −dst[from] + 2 w_q ρ_w (1 + 4.5 (c_q·u)² − 1.5 u·u), u that of
 // node before the collision.
@@ -86,12 +99,15 @@ struct SlabFrame {
 
 // solid: 1 where a node is an obstacle (nullptr: none), indexed with the lattice's (global)
 // indices; on a slab with halo faces it must hold the planes across them as ghosts (unwrapped:
-// the plane above the last one of a periodic z axis at k = nz).
+// the plane above the last one of a periodic z axis at k = nz). distance: the obstacles'
+// signed distance at the nodes (negative in solids), indexed and ghosted as solid, for
+// interpolated bounce-back (nullptr: half-way bounce-back).
 BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
                                  const LatticeFaces& faces, const Field<std::uint8_t>* solid,
                                  LinkStep step = LinkStep::afterPush);
 BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layout,
                                  const LatticeFaces& faces, const Field<std::uint8_t>* solid,
-                                 LinkStep step, const SlabFrame& frame);
+                                 LinkStep step, const SlabFrame& frame,
+                                 const Field<double>* distance = nullptr);
 
 } // namespace fieldkit::lbm

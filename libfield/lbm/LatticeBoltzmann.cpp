@@ -69,16 +69,17 @@ public:
     // grid's local box is the slab (the whole grid serially); with a halo, solid holds the
     // planes across the halo faces as ghosts.
     LatticeBoltzmannOf(const Grid& grid, const LatticeFaces& faces,
-                       const Field<std::uint8_t>* solid, const LbmSettings& settings,
-                       std::unique_ptr<PopulationHalo> halo = nullptr)
+                       const Field<std::uint8_t>* solid, const Field<double>* distance,
+                       const LbmSettings& settings, std::unique_ptr<PopulationHalo> halo = nullptr)
         : grid_(grid), settings_(settings), layout_(slabCells(grid), sizeof(T)),
           z0_(grid.local().lo[2]), halo_(std::move(halo)),
           links_(buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid, LinkStep::afterPush,
-                                    frameOf(grid, peers()))),
+                                    frameOf(grid, peers()), distance)),
           a_(layout_.size(L::Q)), b_(inPlace() ? 0 : layout_.size(L::Q)), solid_(grid, 1) {
         if (inPlace())
-            localLinks_ = buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid,
-                                             LinkStep::afterLocal, frameOf(grid, peers()));
+            localLinks_ =
+                buildBoundaryLinks(latticeInfo<L>(), layout_, faces, solid, LinkStep::afterLocal,
+                                   frameOf(grid, peers()), distance);
         if (solid) {
             const auto from = solid->view();
             auto to = solid_.view();
@@ -127,17 +128,14 @@ public:
             T* dst = other();
             sweep<Sweep::push>(src, dst);
             applyLinks(dst, links_);
-            if (halo_) halo_->exchange(dst, links_);
             currentIsA_ = !currentIsA_;
         } else if (evenNext_) {
             sweep<Sweep::aaEven>(src, src);
             applyLinks(src, localLinks_);
-            if (halo_) halo_->exchange(src, localLinks_);
             evenNext_ = false;
         } else {
             sweep<Sweep::aaOdd>(src, src);
             applyLinks(src, links_);
-            if (halo_) halo_->exchange(src, links_);
             evenNext_ = true;
         }
         updateOffsets();
@@ -296,10 +294,13 @@ private:
                         : q * layout_.stride;
     }
 
+    // The boundary passes and the halo exchange; the solid links last, since interpolated ones
+    // read values that periodic copies and the halo bring.
     void applyLinks(T* f, const BoundaryLinks& links) {
         applyCopyLinks(f, links.copies);
-        force_ = applySolidLinks<L>(f, links.solids);
         applyOutletLinks<L>(f, links.outlets, outletVelocity_);
+        if (halo_) halo_->exchange(f, links);
+        force_ = applySolidLinks<L>(f, links.solids);
     }
 
     template <Sweep P>
@@ -343,12 +344,14 @@ private:
 
 template <class L>
 std::unique_ptr<LatticeBoltzmann> createFor(const Grid& grid, const LatticeFaces& faces,
-                                            const Field<std::uint8_t>* solid, const LbmSettings& s,
+                                            const Field<std::uint8_t>* solid,
+                                            const Field<double>* distance, const LbmSettings& s,
                                             std::unique_ptr<PopulationHalo> halo = nullptr) {
     if (s.precision == Precision::float32)
-        return std::make_unique<LatticeBoltzmannOf<L, float>>(grid, faces, solid, s,
+        return std::make_unique<LatticeBoltzmannOf<L, float>>(grid, faces, solid, distance, s,
                                                               std::move(halo));
-    return std::make_unique<LatticeBoltzmannOf<L, double>>(grid, faces, solid, s, std::move(halo));
+    return std::make_unique<LatticeBoltzmannOf<L, double>>(grid, faces, solid, distance, s,
+                                                           std::move(halo));
 }
 
 } // namespace
@@ -356,19 +359,21 @@ std::unique_ptr<LatticeBoltzmann> createFor(const Grid& grid, const LatticeFaces
 std::unique_ptr<LatticeBoltzmann> LatticeBoltzmann::create(const Grid& grid,
                                                            const LatticeFaces& faces,
                                                            const Field<std::uint8_t>* solid,
-                                                           const LbmSettings& settings) {
+                                                           const LbmSettings& settings,
+                                                           const ScalarField* solidDistance) {
     if (settings.lattice == LatticeType::D3Q27)
-        return createFor<D3Q27>(grid, faces, solid, settings);
-    return createFor<D3Q19>(grid, faces, solid, settings);
+        return createFor<D3Q27>(grid, faces, solid, solidDistance, settings);
+    return createFor<D3Q19>(grid, faces, solid, solidDistance, settings);
 }
 
 std::unique_ptr<LatticeBoltzmann> LatticeBoltzmann::create(const parallel::SlabDecomposition& slabs,
                                                            const parallel::Communicator& comm,
                                                            const LatticeFaces& faces,
                                                            const Field<std::uint8_t>* solid,
-                                                           const LbmSettings& settings) {
+                                                           const LbmSettings& settings,
+                                                           const ScalarField* solidDistance) {
     const Grid& grid = slabs.localGrid();
-    if (slabs.ranks() == 1) return create(grid, faces, solid, settings);
+    if (slabs.ranks() == 1) return create(grid, faces, solid, settings, solidDistance);
     // The ranks across the slab's z faces: the neighbour slabs, and across a periodic z axis
     // the last and first ranks for each other.
     const bool periodicZ = faces[4].kind == BoundaryKind::periodic;
@@ -381,9 +386,13 @@ std::unique_ptr<LatticeBoltzmann> LatticeBoltzmann::create(const parallel::SlabD
     std::optional<Field<std::uint8_t>> ghosted;
     if (solid) ghosted.emplace(parallel::withGhosts(*solid, 1, slabs, comm));
     const Field<std::uint8_t>* mask = ghosted ? &*ghosted : nullptr;
+    std::optional<ScalarField> ghostedDistance;
+    if (solidDistance)
+        ghostedDistance.emplace(parallel::withGhosts(*solidDistance, 1, slabs, comm));
+    const ScalarField* distance = ghostedDistance ? &*ghostedDistance : nullptr;
     if (settings.lattice == LatticeType::D3Q27)
-        return createFor<D3Q27>(grid, faces, mask, settings, std::move(halo));
-    return createFor<D3Q19>(grid, faces, mask, settings, std::move(halo));
+        return createFor<D3Q27>(grid, faces, mask, distance, settings, std::move(halo));
+    return createFor<D3Q19>(grid, faces, mask, distance, settings, std::move(halo));
 }
 
 } // namespace fieldkit::lbm

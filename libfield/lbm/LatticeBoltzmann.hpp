@@ -48,20 +48,22 @@ public:
     virtual ~LatticeBoltzmann() = default;
 
     // grid: cell counts (and the file grid of the populations); faces in lattice units;
-    // solid: 1 on obstacle nodes (nullptr: none).
+    // solid: 1 on obstacle nodes (nullptr: none); solidDistance: the obstacles' signed distance
+    // at the nodes (negative in solids, any length unit) for interpolated bounce-back on them
+    // (nullptr: half-way bounce-back), BoundaryLinks.hpp.
     static std::unique_ptr<LatticeBoltzmann> create(const Grid& grid, const LatticeFaces& faces,
                                                     const Field<std::uint8_t>* solid,
-                                                    const LbmSettings& settings);
-    // This rank's slab of a parallel run (slabs.localGrid()); solid: its slab of the mask.
+                                                    const LbmSettings& settings,
+                                                    const ScalarField* solidDistance = nullptr);
+    // This rank's slab of a parallel run (slabs.localGrid()); solid, solidDistance: its slab.
     // The nodes and every accessor below use the lattice's (global) indices over the slab; the
     // totals are this slab's. Each step ends with the population halo exchange with the ranks
     // across the slab's z faces (PopulationHalo.hpp), so the populations are the serial
     // run's bit for bit. With one rank it is create(grid, ...).
-    static std::unique_ptr<LatticeBoltzmann> create(const parallel::SlabDecomposition& slabs,
-                                                    const parallel::Communicator& comm,
-                                                    const LatticeFaces& faces,
-                                                    const Field<std::uint8_t>* solid,
-                                                    const LbmSettings& settings);
+    static std::unique_ptr<LatticeBoltzmann>
+    create(const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm,
+           const LatticeFaces& faces, const Field<std::uint8_t>* solid, const LbmSettings& settings,
+           const ScalarField* solidDistance = nullptr);
 
     virtual LatticeInfo lattice() const = 0;
     virtual const LbmSettings& settings() const = 0;

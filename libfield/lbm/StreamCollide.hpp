@@ -200,7 +200,8 @@ void applyCopyLinks(T* dst, const std::vector<CopyLink>& links) {
     }
 }
 
-// Bounce-back on obstacles; returns the momentum exchanged this step,
+// Bounce-back on obstacles, half-way or interpolated (after the other passes and the halo
+// exchange, whose values interpolated links read); returns the momentum exchanged this step,
 // Σ c_q [f_q*(x_b, t) + f_q̄(x_b, t + 1)], summed in a thread-count independent order.
 template <class L, class T>
 Vec3 applySolidLinks(T* dst, const std::vector<SolidLink>& links);

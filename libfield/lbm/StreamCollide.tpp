@@ -8,7 +8,9 @@ template <class L, class T>
 Vec3 applySolidLinks(T* dst, const std::vector<SolidLink>& links) {
     auto exchange = [&](std::size_t n) -> Vec3 {
         const SolidLink& l = links[n];
-        dst[l.to] = dst[l.from];
+        // In storage units: f − w interpolates as f does (a + (1 − a) = 1, w_q = w_q̄).
+        dst[l.to] = l.a == 1 ? dst[l.from]
+                             : T(l.a * double(dst[l.from]) + (1 - l.a) * double(dst[l.other]));
         const double exchanged =
             double(dst[l.from]) + double(dst[l.to]) + 2.0 * storageShift<L, T>(l.q);
         const auto& c = L::c[std::size_t(l.q)];

@@ -90,6 +90,20 @@ bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::ui
     return comm.anyTrue(any);
 }
 
+std::optional<ScalarField> readSolidDistance(const std::filesystem::path& fields, const Grid& g,
+                                             const parallel::Communicator& comm) {
+    const io::FieldFileReader in(fields, g);
+    if (!in.has("solidDistance"))
+        throw InputError(fields.string() +
+                         ": no dataset 'solidDistance'; expected the obstacles' signed distance "
+                         "for system/lbm3dDict obstacleBoundary bouzidi (setFields writes it "
+                         "beside the solid mask)");
+    ScalarField d = makeScalarField(g, "solidDistance");
+    in.read("solidDistance", d);
+    checkFinite(d, fields, "solidDistance", comm);
+    return d;
+}
+
 Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup& s,
                 lbm::LatticeBoltzmann& lbm, const parallel::Communicator& comm) {
     const io::FieldFileReader in(fields, g);
@@ -158,7 +172,8 @@ void physicalFields(const lbm::LatticeBoltzmann& lbm, const lbm::Units& units, S
 
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Grid& g,
                     const Setup& s, const lbm::LatticeBoltzmann& lbm,
-                    const Field<std::uint8_t>* solid, const parallel::Communicator& comm) {
+                    const Field<std::uint8_t>* solid, const ScalarField* solidDistance,
+                    const parallel::Communicator& comm) {
     ScalarField rho = makeScalarField(g, "rho");
     VectorField U = makeVectorField(g, "U");
     Field<double> stress;
@@ -173,6 +188,7 @@ void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, 
     out.write("U", U);
     if (s.writeStress) out.write("stress", stress);
     if (solid) out.write("solid", *solid);
+    if (solidDistance) out.write("solidDistance", *solidDistance);
     lbm.writePopulations(out, "f");
     out.close();
 }

@@ -1,13 +1,15 @@
 #pragma once
 // lbm3d's time directories. fields.h5 holds rho, U (physical units), stress (on request),
-// solid (where obstacles exist) and the populations f (Q, nz, ny, nx) in storage precision with
-// the attributes lattice and precision, so a restart from any written time continues
-// bit-identically. The start time may instead give U, and rho or p (setFields' output).
-// With -parallel each rank reads and writes its slab (g is SlabDecomposition::localGrid()): the
-// checks of the data are combined over the ranks, so every rank throws the same InputError,
-// and fields.h5 is written collectively with the serial run's datasets.
+// solid (where obstacles exist), solidDistance (with interpolated bounce-back) and the populations
+// f (Q, nz, ny, nx) in storage precision with the attributes lattice and precision, so a restart
+// from any written time continues bit-identically. The start time may instead give U, and rho or p
+// (setFields' output). With -parallel each rank reads and writes its slab (g is
+// SlabDecomposition::localGrid()): the checks of the data are combined over the ranks, so every
+// rank throws the same InputError, and fields.h5 is written collectively with the serial run's
+// datasets.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 
 #include "LbmSetup.hpp"
 #include "io/FileMeta.hpp"
@@ -28,6 +30,11 @@ std::filesystem::path fieldsFile(const io::TimeEntry& start);
 // (on any rank).
 bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::uint8_t>& solid,
                const parallel::Communicator& comm = parallel::Communicator::serial());
+// The obstacles' signed distance (setFields' solidDistance) for interpolated bounce-back; an
+// InputError naming the file if it has none.
+std::optional<ScalarField>
+readSolidDistance(const std::filesystem::path& fields, const Grid& g,
+                  const parallel::Communicator& comm = parallel::Communicator::serial());
 Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup& s,
                 lbm::LatticeBoltzmann& lbm,
                 const parallel::Communicator& comm = parallel::Communicator::serial());
@@ -38,7 +45,7 @@ void physicalFields(const lbm::LatticeBoltzmann& lbm, const lbm::Units& units, S
 
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Grid& g,
                     const Setup& s, const lbm::LatticeBoltzmann& lbm,
-                    const Field<std::uint8_t>* solid,
+                    const Field<std::uint8_t>* solid, const ScalarField* solidDistance,
                     const parallel::Communicator& comm = parallel::Communicator::serial());
 
 } // namespace fieldkit::lbm3d

@@ -19,6 +19,7 @@ struct Setup {
     int diagnosticsInterval = 100;
     std::optional<double> referenceVelocity, referenceArea;
     bool writeStress = false;
+    bool interpolatedObstacles = false; // obstacleBoundary bouzidi
     Vec3 dragDirection = Vec3::UnitX(); // the direction of the drag in Cd
 };
 

@@ -1,10 +1,10 @@
 // lbm3d: lattice Boltzmann flow (METHODS.md section 4) on D3Q19 or D3Q27 with BGK, TRT,
 // regularized or no collision. Each step: stream and collide fused (moments with ρu = Σ c f + F/2,
 // relaxation towards f^eq, Guo forcing), then the boundary links: periodic images, half-way
-// bounce-back on walls, lids and obstacles (with momentum exchange), velocity inlets and
-// pressure outlets. With -parallel under mpirun each rank steps its z slab and exchanges the
-// populations that stream across the slab faces with its neighbours (docs/SCALING.md): the
-// populations are the serial run's bit for bit.
+// bounce-back on walls and lids, velocity inlets, pressure outlets, and half-way or interpolated
+// bounce-back on obstacles (with momentum exchange). With -parallel under mpirun each rank steps
+// its z slab and exchanges the populations that stream across the slab faces with its
+// neighbours (docs/SCALING.md): the populations are the serial run's bit for bit.
 #include <chrono>
 #include <iostream>
 #include <omp.h>
@@ -64,8 +64,12 @@ int runLbm3d(const CommandLine& commandLine, const parallel::Communicator& comm)
     const auto fields = fieldsFile(run.start());
     Field<std::uint8_t> solid;
     const bool obstacles = readSolid(fields, slab, solid, comm);
+    std::optional<ScalarField> solidDistance;
+    if (obstacles && setup.interpolatedObstacles)
+        solidDistance = readSolidDistance(fields, slab, comm);
+    const ScalarField* distance = solidDistance ? &*solidDistance : nullptr;
     auto lbm = lbm::LatticeBoltzmann::create(slabs, comm, setup.faces, obstacles ? &solid : nullptr,
-                                             setup.lattice);
+                                             setup.lattice, distance);
     const Start start = readStart(fields, slab, setup, *lbm, comm);
     const MachCheck mach = checkMach(lcase, setup, start.fastestSpeed);
 
@@ -74,6 +78,9 @@ int runLbm3d(const CommandLine& commandLine, const parallel::Communicator& comm)
     log.info("Starting from time " + run.start().name +
              (start.fromPopulations ? " (populations)" : " (equilibrium of U and rho)"));
     log.info(describe(setup, mach.mach));
+    if (obstacles)
+        log.info(distance ? "Obstacles: interpolated bounce-back (Bouzidi, linear) on solidDistance"
+                          : "Obstacles: half-way bounce-back on the solid mask");
     std::ostringstream memory;
     memory << "Populations take " << double(lbm->populationBytes()) / (1 << 20) << " MiB";
     if (comm.isParallel())
@@ -105,7 +112,8 @@ int runLbm3d(const CommandLine& commandLine, const parallel::Communicator& comm)
         if (writeNow) {
             output.flush();
             run.writeTime([&](const std::filesystem::path& dir, const io::FileMeta& meta) {
-                writeTimeFiles(dir, meta, slab, setup, *lbm, obstacles ? &solid : nullptr, comm);
+                writeTimeFiles(dir, meta, slab, setup, *lbm, obstacles ? &solid : nullptr, distance,
+                               comm);
             });
         }
         std::ostringstream summary;

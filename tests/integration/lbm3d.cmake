@@ -5,6 +5,8 @@ fieldkit_integration_test(lbm3d_restart_bit_identical_inplace lbm3d/restart.sh T
                           ARGS inPlace)
 fieldkit_integration_test(lbm3d_restart_bit_identical_float_inplace lbm3d/restart.sh TIMEOUT 120
                           ARGS inPlace float)
+fieldkit_integration_test(lbm3d_restart_bit_identical_bouzidi_inplace lbm3d/restart.sh TIMEOUT 120
+                          ARGS inPlace double bouzidi)
 fieldkit_integration_test(lbm3d_inplace_and_two_lattice_agree_bit_for_bit
                           lbm3d/streamings_agree.sh TIMEOUT 120)
 fieldkit_integration_test(lbm3d_bad_input_rejected lbm3d/bad_input.sh TIMEOUT 60)

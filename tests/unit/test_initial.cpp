@@ -298,6 +298,60 @@ TEST(Regions, CylinderHoldsExactlyTheCellsWhoseCentresAreInside) {
     EXPECT_GT(finiteCount, 50);
 }
 
+// Distances to the surface at points whose nearest surface point is known: a face, an edge, a
+// corner; the caps and the rim of a finite cylinder. Exact up to a square root's round-off.
+TEST(Regions, SignedDistanceIsTheDistanceToTheSurfaceNegativeInside) {
+    constexpr double tol = 1e-14;
+    Region box;
+    box.shape = RegionShape::box;
+    box.min = Vec3(0, 0, 0), box.max = Vec3(2, 4, 6);
+    EXPECT_NEAR(box.signedDistance(Vec3(1, 2, 3)), -1, tol);             // nearest face x = 0, 2
+    EXPECT_NEAR(box.signedDistance(Vec3(1.5, 0.2, 3)), -0.2, tol);       // nearest face y = 0
+    EXPECT_NEAR(box.signedDistance(Vec3(3, 2, 3)), 1, tol);              // face
+    EXPECT_NEAR(box.signedDistance(Vec3(3, 5, 3)), std::sqrt(2.0), tol); // edge
+    EXPECT_NEAR(box.signedDistance(Vec3(3, 5, 7)), std::sqrt(3.0), tol); // corner
+    Region sphere;
+    sphere.shape = RegionShape::sphere;
+    sphere.centre = Vec3(1, 2, 3), sphere.radius = 2;
+    EXPECT_NEAR(sphere.signedDistance(Vec3(1, 2, 3)), -2, tol);
+    EXPECT_NEAR(sphere.signedDistance(Vec3(1, 2 + 3 / std::sqrt(2.0), 3 + 3 / std::sqrt(2.0))), 1,
+                tol);
+    Region cyl;
+    cyl.shape = RegionShape::cylinder;
+    cyl.centre = Vec3(0, 0, 0), cyl.axis = Vec3(0, 0, 1), cyl.radius = 1, cyl.length = 4;
+    EXPECT_NEAR(cyl.signedDistance(Vec3(0, 0, 0)), -1, tol);             // the side is nearer
+    EXPECT_NEAR(cyl.signedDistance(Vec3(0.2, 0, 1.9)), -0.1, tol);       // the cap is nearer
+    EXPECT_NEAR(cyl.signedDistance(Vec3(0, 0, 3)), 1, tol);              // above the cap
+    EXPECT_NEAR(cyl.signedDistance(Vec3(0, 2, 3)), std::sqrt(2.0), tol); // beside the rim
+    Region infinite = cyl;
+    infinite.length.reset();
+    EXPECT_NEAR(infinite.signedDistance(Vec3(0, 3, 100)), 2, tol);
+}
+
+// solidDistance combines the regions as solidMask does (a union, a later carve wins): it is
+// negative exactly on the solid cells (no centre lies on a surface here), and it is the distance
+// to the combined surface where one region's surface is the nearest.
+TEST(Regions, SolidDistanceIsNegativeExactlyOnTheSolidMask) {
+    const Grid g = walledBox({16, 16, 16}, Vec3(16, 16, 16));
+    Region ball, carve, other;
+    ball.shape = RegionShape::sphere;
+    ball.centre = Vec3(8.1, 7.9, 8.2), ball.radius = 5.3, ball.solid = true;
+    carve.shape = RegionShape::box;
+    carve.min = Vec3(0, 0, 10.25), carve.max = Vec3(16, 16, 16), carve.solid = false;
+    other.shape = RegionShape::box;
+    other.min = Vec3(0.3, 0.3, 0.3), other.max = Vec3(2.7, 2.7, 2.7), other.solid = true;
+    const std::vector<Region> regions{ball, carve, other};
+    const auto solid = solidMask(regions, g);
+    const auto d = solidDistance(regions, g);
+    ASSERT_TRUE(d);
+    loopSerial(g.global(), [&](int i, int j, int k) {
+        EXPECT_EQ((*d)(i, j, k) < 0, solid(i, j, k) == 1) << i << " " << j << " " << k;
+    });
+    EXPECT_NEAR((*d)(8, 7, 4), ball.signedDistance(g.cellCentre(8, 7, 4)), 1e-14);
+    EXPECT_NEAR((*d)(8, 7, 10), 10.5 - 10.25, 1e-14); // carved: fluid just above the cut
+    EXPECT_FALSE(solidDistance({carve}, g));          // no solid region: no distance
+}
+
 TEST(Regions, ApplyInFileOrderWithTheLaterOneWinning) {
     const Grid g = walledBox({8, 8, 8}, Vec3(8, 8, 8));
     Region all, inner;

@@ -9,82 +9,15 @@
 #include <numeric>
 #include <random>
 
-#include "core/Field.hpp"
-#include "lbm/LatticeBoltzmann.hpp"
+#include "LbmTestSupport.hpp"
 
 using namespace fieldkit;
 using namespace fieldkit::lbm;
+using namespace fieldkit::lbmtest;
 
 namespace {
 
 constexpr double pi = 3.141592653589793;
-
-LatticeFaces periodicFaces() { return {}; }
-
-LatticeFace face(BoundaryKind kind, std::array<double, 3> u = {0, 0, 0}) {
-    LatticeFace f;
-    f.kind = kind;
-    f.velocity = u;
-    return f;
-}
-
-// A lattice-unit grid (dx = 1) whose faces say which axes are periodic.
-Grid latticeGrid(Index3 n, const LatticeFaces& faces) {
-    std::array<FaceCondition, 6> fc{};
-    for (int f = 0; f < 6; ++f) fc[std::size_t(f)].kind = faces[std::size_t(f)].kind;
-    return Grid(n, Vec3::Zero(), Vec3(n[0], n[1], n[2]), fc);
-}
-
-LbmSettings settingsOf(LatticeType lattice, CollisionModel collision, double tau,
-                       std::array<double, 3> g = {0, 0, 0},
-                       Precision precision = Precision::float64,
-                       Streaming streaming = Streaming::twoLattice) {
-    LbmSettings s;
-    s.lattice = lattice;
-    s.collision = collision;
-    s.relaxation = Relaxation::fromTau(tau, 3.0 / 16.0);
-    s.g = g;
-    s.precision = precision;
-    s.streaming = streaming;
-    return s;
-}
-
-constexpr Streaming streamings[] = {Streaming::twoLattice, Streaming::inPlace};
-
-std::string toString(Streaming s) { return s == Streaming::inPlace ? "inPlace" : "twoLattice"; }
-
-VectorField randomVelocity(const Grid& g, double amplitude, unsigned seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(-amplitude, amplitude);
-    VectorField v = makeVectorField(g);
-    for (std::int64_t n = 0; n < v.size(); ++n) v.data()[n] = u(rng);
-    return v;
-}
-
-double maxAbs(const VectorField& a) {
-    double m = 0;
-    for (std::int64_t n = 0; n < a.size(); ++n) m = std::max(m, std::abs(a.data()[n]));
-    return m;
-}
-
-double maxDifference(const VectorField& a, const VectorField& b) {
-    double m = 0;
-    for (std::int64_t n = 0; n < a.size(); ++n)
-        m = std::max(m, std::abs(a.data()[n] - b.data()[n]));
-    return m;
-}
-
-// The largest change of one velocity component.
-double maxDifference(const VectorField& a, const VectorField& b, int component) {
-    double m = 0;
-    for (std::int64_t n = 0; n < a.componentSize(); ++n)
-        m = std::max(m, std::abs(a.component(component)[n] - b.component(component)[n]));
-    return m;
-}
-
-std::string caseName(LatticeType l, CollisionModel c, Streaming s) {
-    return std::string(latticeInfo(l).name) + " " + std::string(toString(c)) + " " + toString(s);
-}
 
 } // namespace
 
@@ -354,24 +287,10 @@ ChannelResult poiseuille(CollisionModel c, double tau, int H, LatticeType l, Str
     const double nu = cs2 * (tau - 0.5), umax = 0.05, acc = 8 * nu * umax / (H * H);
     auto lbm = LatticeBoltzmann::create(g, faces, nullptr,
                                         settingsOf(l, c, tau, {acc, 0, 0}, Precision::float64, st));
-    ScalarField rho = makeScalarField(g);
-    VectorField u = makeVectorField(g), previous = makeVectorField(g);
+    VectorField u = makeVectorField(g);
     Field<double> stress(g, 6);
     lbm->initialiseEquilibrium(nullptr, u);
-    for (int s = 1;; ++s) {
-        lbm->step();
-        if (s % 200 == 0) {
-            lbm->moments(rho, previous, nullptr);
-            lbm->step();
-            lbm->moments(rho, u, &stress);
-            if (maxDifference(u, previous, 0) < 1e-15) break;
-        }
-        if (s > 400000) {
-            ADD_FAILURE() << "no steady state: the velocity still changes by "
-                          << maxDifference(u, previous, 0) << " per step";
-            break;
-        }
-    }
+    runToSteadyChannel(*lbm, u, &stress);
     double error = 0;
     for (int j = 0; j < H; ++j) {
         const double y = j + 0.5, exact = acc * y * (H - y) / (2 * nu);
@@ -550,35 +469,18 @@ TEST(LbmStreaming, InPlaceAndTwoLatticeGiveBitIdenticalPopulations) {
                 const std::array<double, 3> acc = c == CollisionModel::none
                                                       ? std::array<double, 3>{0, 0, 0}
                                                       : std::array<double, 3>{1e-5, 0, -2e-6};
-                std::vector<std::vector<double>> populations;
-                std::vector<Vec3> forces;
-                std::vector<std::int64_t> bytes;
+                std::vector<RunState> runs;
                 for (Streaming st : streamings) {
                     auto lbm = LatticeBoltzmann::create(g, faces, &solid,
                                                         settingsOf(l, c, 0.7, acc, p, st));
                     lbm->initialiseEquilibrium(nullptr, randomVelocity(g, 0.03, 11));
                     for (int s = 0; s < steps; ++s) lbm->step();
-                    std::vector<double> f;
-                    for (int q = 0; q < lbm->lattice().Q; ++q)
-                        for (int k = 0; k < 6; ++k)
-                            for (int j = 0; j < 9; ++j)
-                                for (int i = 0; i < 19; ++i)
-                                    if (lbm->isFluid(i, j, k))
-                                        f.push_back(lbm->population(q, i, j, k));
-                    populations.push_back(f);
-                    forces.push_back(lbm->obstacleForce());
-                    bytes.push_back(lbm->populationBytes());
+                    runs.emplace_back(*lbm, g.cells());
                 }
                 const std::string name = caseName(l, c, Streaming::inPlace) +
                                          (p == Precision::float32 ? " float" : " double");
-                ASSERT_EQ(populations[0].size(), populations[1].size());
-                EXPECT_EQ(std::memcmp(populations[0].data(), populations[1].data(),
-                                      populations[0].size() * sizeof(double)),
-                          0)
-                    << name;
-                EXPECT_EQ(std::memcmp(forces[0].data(), forces[1].data(), 3 * sizeof(double)), 0)
-                    << name;
-                EXPECT_GT(forces[0].norm(), 0.0) << name;  // the obstacle is in the flow
-                EXPECT_EQ(bytes[1] * 2, bytes[0]) << name; // one lattice instead of two
+                EXPECT_TRUE(runs[0].bitIdentical(runs[1])) << name;
+                EXPECT_GT(runs[0].force.norm(), 0.0) << name;        // the obstacle is in the flow
+                EXPECT_EQ(runs[1].bytes * 2, runs[0].bytes) << name; // one lattice instead of two
             }
 }

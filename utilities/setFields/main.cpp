@@ -33,10 +33,11 @@ Application setFieldsApplication() {
     app.synopsis =
         "Writes the start time directory from system/setFieldsDict for the solver that\n"
         "controlDict.application names: U and p; omega and vortex particles (vortex3d); the\n"
-        "solid mask (lbm3d); particles seeded as system/pic3dDict says (pic3d). An existing start\n"
-        "directory is replaced whole. setFieldsDict sections: [initial] (type and its keys),\n"
-        "[ring.NAME] per vortex ring (type = vortexRing), [region.NAME] (box, sphere, cylinder:\n"
-        "U, solid, seedParticles inside), NAME any word; keys of another type or shape are errors.";
+        "solid mask and its signed distance solidDistance (lbm3d); particles seeded as\n"
+        "system/pic3dDict says (pic3d). An existing start directory is replaced whole.\n"
+        "setFieldsDict sections: [initial] (type and its keys), [ring.NAME] per vortex ring\n"
+        "(type = vortexRing), [region.NAME] (box, sphere, cylinder: U, solid, seedParticles\n"
+        "inside), NAME any word; keys of another type or shape are errors.";
     app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
                         setFieldsDictSchema(), pic3dDictSchema()};
     return app;
@@ -81,6 +82,10 @@ void writeStartTime(const std::filesystem::path& dir, const Case& c, const Start
     if (s.solid) {
         fields.write("solid", *s.solid);
         written.push_back("solid");
+    }
+    if (s.solidDistance) {
+        fields.write("solidDistance", *s.solidDistance);
+        written.push_back("solidDistance");
     }
     fields.close();
     if (s.particles) io::writeParticles(dir / "particles.h5", c.grid(), meta, *s.particles);

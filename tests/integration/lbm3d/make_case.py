@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Writes an lbm3d case: a lid-driven cube (lid ymax moving along x, walls elsewhere) at rest,
-with 0/fields.h5 written here (U = 0, and an optional solid block), so the tests do not depend
-on setFields.  Usage: make_case.py DIR N LID_VELOCITY NU END_TIME WRITE_INTERVAL DELTA_T [solid]"""
+with 0/fields.h5 written here (U = 0, and an optional solid block with a signed distance that
+puts its faces off the half-way positions, for interpolated bounce-back), so the tests do not
+depend on setFields.  Usage: make_case.py DIR N LID_VELOCITY NU END_TIME WRITE_INTERVAL DELTA_T [solid]"""
 import sys, os
 import numpy as np
 import h5py
@@ -34,3 +35,13 @@ with h5py.File(os.path.join(d, "0/fields.h5"), "w") as f:
         q = n // 4
         mask[q:2 * q, q:2 * q, q:2 * q] = 1
         f.create_dataset("solid", data=mask)
+        # The block's faces 0.2 to 0.4 cells beyond its outer nodes' half-way planes.
+        centres = (np.arange(n) + 0.5) / n
+        lo = np.array([q - 0.3, q - 0.1, q - 0.2]) / n
+        hi = np.array([2 * q + 0.4, 2 * q + 0.2, 2 * q + 0.1]) / n
+        z, y, x = np.meshgrid(centres, centres, centres, indexing="ij")
+        e = np.stack([np.abs(p - (l + h) / 2) - (h - l) / 2
+                      for p, l, h in zip((x, y, z), lo, hi)])
+        distance = np.sqrt(np.sum(np.maximum(e, 0) ** 2, axis=0)) + np.minimum(e.max(axis=0), 0)
+        assert np.array_equal(distance < 0, mask == 1)
+        f.create_dataset("solidDistance", data=distance)

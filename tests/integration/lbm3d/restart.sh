@@ -1,8 +1,9 @@
 #!/bin/bash
 # A run restarted from a written time continues bit-identically: the populations f, rho and U
 # of the last time and the diagnostics/forces rows equal those of an uninterrupted run.
-# Usage: restart.sh [twoLattice|inPlace] [double|float] (the streaming of the uninterrupted run,
-# the storage; float slots and dataset f hold f_q - w_q, attribute fHolds). 21 steps per
+# Usage: restart.sh [twoLattice|inPlace] [double|float] [halfwayBounceBack|bouzidi] (the
+# streaming of the uninterrupted run, the storage, the obstacle's boundary; float slots and
+# dataset f hold f_q - w_q, attribute fHolds; bouzidi reads solidDistance from the restart time). 21 steps per
 # write, so the restart time 0.15 is an odd step: an in-place run restarts from the state its
 # odd (shifted) storage held, and begins again with an even step. The files hold the physical
 # populations in natural order, so a restart with the other streaming continues bit-identically
@@ -12,9 +13,10 @@ here=$(cd "$(dirname "$0")" && pwd)
 streaming=${1:-twoLattice}
 other=$([ "$streaming" = inPlace ] && echo twoLattice || echo inPlace)
 precision=${2:-double}
+obstacle=${3:-halfwayBounceBack}
 rm -rf "$FIELDKIT_SCRATCH" && mkdir -p "$FIELDKIT_SCRATCH" && cd "$FIELDKIT_SCRATCH"
 /usr/bin/python3 "$here/make_case.py" full 16 1 0.01 0.2 0.05 0.002380952380952381 solid
-echo "precision = $precision" >> full/system/lbm3dDict
+printf 'precision = %s\nobstacleBoundary = %s\n' "$precision" "$obstacle" >> full/system/lbm3dDict
 "$FIELDKIT_BIN/lbm3d" -case full --lbm3dDict.streaming=$streaming > full.log
 grep -q "MLUPS" full.log
 grep -q "tau = " full.log
@@ -28,9 +30,13 @@ done
 "$FIELDKIT_BIN/lbm3d" -case crossed --controlDict.startFrom=latestTime \
     --lbm3dDict.streaming=$other > crossed.log
 grep -q "Starting from time 0.15 (populations)" restarted.log
-/usr/bin/python3 - "$precision" <<'PY'
+if [ "$obstacle" = bouzidi ]; then
+    grep -q "Obstacles: interpolated bounce-back" full.log
+    grep -q "Obstacles: interpolated bounce-back" restarted.log
+fi
+/usr/bin/python3 - "$precision" "$obstacle" <<'PY'
 import h5py, numpy as np, sys
-precision = sys.argv[1]
+precision, obstacle = sys.argv[1], sys.argv[2]
 with h5py.File("full/0.2/fields.h5") as a:
     holds = a.attrs["fHolds"].decode() if isinstance(a.attrs["fHolds"], bytes) else a.attrs["fHolds"]
     assert holds == {"double": "f_q", "float": "f_q - w_q"}[precision], holds
@@ -45,7 +51,8 @@ with h5py.File("full/0.2/fields.h5") as a:
     assert np.max(np.abs(f.sum(axis=0) - a["rho"][...])[fluid]) < 1e-12, "sum f != rho"
 for run in ("restarted", "crossed"):
     a, b = h5py.File("full/0.2/fields.h5"), h5py.File(f"{run}/0.2/fields.h5")
-    for name in ("f", "rho", "U", "stress", "solid"):
+    names = ["f", "rho", "U", "stress", "solid"] + (["solidDistance"] if obstacle == "bouzidi" else [])
+    for name in names:
         x, y = a[name][...], b[name][...]
         if x.dtype != y.dtype or x.shape != y.shape or x.tobytes() != y.tobytes():
             sys.exit(f"dataset {name} differs after the restart ({run})")

@@ -11,7 +11,9 @@
 # (default 0.05) sets the lattice inlet speed, i.e. the Mach number at fixed Re and D;
 # SPHERE_PRECISION (default double) the populations' storage (float runs get their own folders);
 # SPHERE_SHIFT (default "0 0 0") moves the centre by that many cells along x, y, z, which changes
-# which cells the staircase sphere takes (its own folders too).
+# which cells the staircase sphere takes (its own folders too); SPHERE_OBSTACLE (default
+# halfwayBounceBack) lbm3dDict's obstacleBoundary: bouzidi puts the wall on the true sphere
+# along each link (interpolated bounce-back; folders suffixed _bouzidi).
 # Cd is the mean over the last quarter of the run (steady flow at these Re; t = 30 D/U for
 # Re = 20, 45 for Re = 100, so that the acoustic transient has died out).
 # Usage: validation_sphere_drag.sh [RE ...]   (default 20 100). Rerunning it skips finished runs
@@ -31,11 +33,13 @@ streaming=${SPHERE_STREAMING:-inPlace} # bit-identical to twoLattice, and faster
 widths=${SPHERE_WIDTHS:-3 4 6}         # H/D, ascending
 speed=${SPHERE_LATTICE_SPEED:-0.05}    # lattice inlet speed (Mach = speed / 0.577)
 precision=${SPHERE_PRECISION:-double}  # storage of the populations: double | float
+obstacle=${SPHERE_OBSTACLE:-halfwayBounceBack} # or bouzidi
 suffix="_L${upstream}+${downstream}"
 [ "$precision" = double ] || suffix="${suffix}_${precision}"
 read -r sx sy sz <<< "${SPHERE_SHIFT:-0 0 0}" # centre shift, in cells
 [ "$sx $sy $sz" = "0 0 0" ] || suffix="${suffix}_shift${sx},${sy},${sz}"
 [ "$cells_per_d" = 20 ] || suffix="${suffix}_D${cells_per_d}"
+[ "$obstacle" = halfwayBounceBack ] || suffix="${suffix}_${obstacle}"
 dt=$(awk "BEGIN { print $speed / $cells_per_d }") # U = 1, D = 1
 make_case() { # DIR RE H_OVER_D END
   local dir=$1 re=$2 h=$3 end=$4
@@ -62,6 +66,7 @@ lattice = D3Q19
 collision = trt
 streaming = $streaming
 precision = $precision
+obstacleBoundary = $obstacle
 diagnosticsInterval = 100
 referenceVelocity = 1
 referenceArea = 0.7853981633974483

@@ -9,6 +9,9 @@ an obstacle box across slab faces, 30 steps written every 15.
             face, which joins the last rank to the first).
   NZ (optional, default 13): fewer planes, e.g. 5 for slabs of 2 + 2 + 1 on 3 ranks (a slab of
             one plane, on the moving lid); the obstacle keeps its planes below NZ.
+Beside the mask, solidDistance: the signed distance to a box whose faces lie 0.1 to 0.4 cells off
+the half-way planes of the mask's outer nodes (periodic along z in the periodic variant), for
+obstacleBoundary = bouzidi.
 usage: lbm3d_make_case.py DIR walls|periodic [NZ]"""
 import os
 import sys
@@ -49,6 +52,18 @@ for k in planes:
     if k < n[2]:
         mask[k, 4:8, 5:9] = 1
 U[mask == 1] = 0
+# The box in cells: x nodes 5..8, y 4..7, z the planes above (unwrapped); faces off half-way.
+lo = np.array([4.8, 4.3, planes[0] + 0.1])
+hi = np.array([9.2, 7.9, planes[0] + 3.6])
+zc, yc, xc = np.meshgrid(np.arange(n[2]) + 0.5, np.arange(n[1]) + 0.5, np.arange(n[0]) + 0.5,
+                         indexing="ij")
+offset = [xc - (lo[0] + hi[0]) / 2, yc - (lo[1] + hi[1]) / 2, zc - (lo[2] + hi[2]) / 2]
+if variant != "walls":
+    offset[2] = (offset[2] + n[2] / 2) % n[2] - n[2] / 2  # the nearest periodic image
+e = np.stack([np.abs(o) - (h - l) / 2 for o, l, h in zip(offset, lo, hi)])
+distance = (np.sqrt(np.sum(np.maximum(e, 0) ** 2, axis=0)) + np.minimum(e.max(axis=0), 0)) * h
+if len(sys.argv) <= 3:
+    assert np.array_equal(distance < 0, mask == 1)
 with h5py.File(os.path.join(d, "0/fields.h5"), "w") as f:
     f.attrs["time"] = np.float64(0)
     f.attrs["step"] = np.int64(0)
@@ -58,3 +73,4 @@ with h5py.File(os.path.join(d, "0/fields.h5"), "w") as f:
     f.attrs["solver"] = "test"
     f.create_dataset("U", data=U)
     f.create_dataset("solid", data=mask)
+    f.create_dataset("solidDistance", data=distance)

@@ -41,7 +41,7 @@ solid = true
 EOF2
 "$SETFIELDS" -case "$c" > "$c/log.setFields"
 # centres (i + 1/2)/8 within 0.2 of 0.5: the 8 cells around the middle
-$PY "$HERE/check_start.py" "$c" 0 lbm3d solidCells=8
+$PY "$HERE/check_start.py" "$c" 0 lbm3d solidCells=8 sphere=0.5,0.5,0.5,0.2
 
 # vortex3d: a 3D Taylor-Green vortex (E = 1/8), start time 0.5 named with timePrecision.
 c=$FIELDKIT_SCRATCH/vortex3dTgv

@@ -1,6 +1,7 @@
 """Checks a start time directory written by setFields against what the contract says:
 check_start.py CASE TIME APPLICATION [key=value ...] with expectations particles=N,
-energy=E (grid kinetic energy, 1e-12 relative), solidCells=N."""
+energy=E (grid kinetic energy, 1e-12 relative), solidCells=N,
+sphere=CX,CY,CZ,R (solidDistance is that sphere's signed distance)."""
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -32,6 +33,8 @@ if app == "vortex3d":
     expected["omega"] = (nz, ny, nx, 3)
 if app == "lbm3d":
     expected["solid"] = (nz, ny, nx)
+    if "solidDistance" in fields or int(expect.get("solidCells", 0)) > 0:
+        expected["solidDistance"] = (nz, ny, nx)
 check(sorted(fields) == sorted(expected), f"datasets {sorted(fields)} != {sorted(expected)}")
 for name, shape in expected.items():
     if name in fields:
@@ -47,6 +50,19 @@ if app == "lbm3d":
     check(np.all(U[solid == 1] == 0), "U = 0 inside solids")
     if "solidCells" in expect:
         check(int(solid.sum()) == int(expect["solidCells"]), f"solid cells {solid.sum()}")
+    if "solidDistance" in expected:  # the signed distance, negative exactly on the solid cells
+        d = fields["solidDistance"][...]
+        check(np.all(np.isfinite(d)), "solidDistance finite")
+        check(np.array_equal(d < 0, solid == 1), "solidDistance < 0 exactly on the solid cells")
+        if "sphere" in expect:  # cx,cy,cz,r: the distance to that sphere at the cell centres
+            cx, cy, cz, r = (float(v) for v in expect["sphere"].split(","))
+            h = np.asarray(fields.attrs["spacing"], dtype=float)
+            o = np.asarray(fields.attrs["origin"], dtype=float)
+            z, y, x = np.meshgrid(*[o[a] + (np.arange(n) + 0.5) * h[a] for a, n in
+                                    ((2, nz), (1, ny), (0, nx))], indexing="ij")
+            exact = np.sqrt((x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2) - r
+            err = np.max(np.abs(d - exact))
+            check(err <= 1e-14, f"solidDistance differs from the sphere's by {err}")
 
 ppath = case / time / "particles.h5"
 if app in ("pic3d", "vortex3d"):
