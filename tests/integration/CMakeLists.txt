@@ -2,7 +2,7 @@
 # validation runs that scripts/test skips). Scripts get the binaries' folder as FIELDKIT_BIN
 # and a scratch folder as FIELDKIT_SCRATCH.
 function(fieldkit_integration_test name script)
-  cmake_parse_arguments(ARG "LONG" "TIMEOUT" "ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "LONG" "TIMEOUT" "ARGS;ENV" ${ARGN}) # ENV: NAME=VALUE settings for the script
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
@@ -19,7 +19,7 @@ function(fieldkit_integration_test name script)
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -E env FIELDKIT_BIN=${CMAKE_BINARY_DIR}/bin
                    FIELDKIT_SOURCE=${PROJECT_SOURCE_DIR}
-                   FIELDKIT_SCRATCH=${CMAKE_BINARY_DIR}/scratch/${name} ${threads}
+                   FIELDKIT_SCRATCH=${CMAKE_BINARY_DIR}/scratch/${name} ${threads} ${ARG_ENV}
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARG_ARGS})
   set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${ARG_TIMEOUT})
 endfunction()

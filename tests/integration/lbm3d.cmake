@@ -19,4 +19,10 @@ fieldkit_integration_test(lbm3d_inlet_outlet_channel_is_poiseuille_double_inplac
 # Validation runs (label long; docs/validation/lbm3d.md): the Re = 1000 cube against
 # Albensoeder & Kuhlmann, sphere drag at Re = 20 and 100 against Schiller-Naumann.
 fieldkit_integration_test(lbm3d_validation_cavity_re1000 lbm3d/validation_cavity_re1000.sh LONG TIMEOUT 7200)
-fieldkit_integration_test(lbm3d_validation_sphere_drag lbm3d/validation_sphere_drag.sh LONG TIMEOUT 14400)
+# The sphere on the true geometry (interpolated bounce-back), FP32 storage (equal to FP64 to
+# four digits); Re = 20 with the inlet 10D upstream and the blockage fit through 8, 10, 12D
+# (about an hour on 2 cores), Re = 100 with the inlet 6D upstream through 3, 4, 6D (15 min).
+fieldkit_integration_test(lbm3d_validation_sphere_drag_re20 lbm3d/validation_sphere_drag.sh LONG TIMEOUT 14400
+  ARGS 20 ENV SPHERE_OBSTACLE=bouzidi SPHERE_PRECISION=float SPHERE_UPSTREAM=10 "SPHERE_WIDTHS=4 6 8 10 12")
+fieldkit_integration_test(lbm3d_validation_sphere_drag_re100 lbm3d/validation_sphere_drag.sh LONG TIMEOUT 7200
+  ARGS 100 ENV SPHERE_OBSTACLE=bouzidi SPHERE_PRECISION=float "SPHERE_WIDTHS=3 4 6")
