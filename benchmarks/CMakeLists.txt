@@ -1,8 +1,5 @@
 # Google Benchmark targets: built with the project, run by hand (never by the tests).
 function(fieldkit_benchmark name)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-    return()
-  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE field benchmark::benchmark)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/benchmarks)
@@ -12,4 +9,3 @@ fieldkit_benchmark(bench_spectral)
 fieldkit_benchmark(bench_transfer)
 fieldkit_benchmark(bench_lbm)
 fieldkit_benchmark(bench_vortex)
-fieldkit_benchmark(bench_pic3d)

@@ -1,5 +1,6 @@
 # libfield: the shared field/mesh library every solver and utility links.
-# Each module folder adds its own sources to the one target.
+# Each module folder adds its own sources to the one target, every file listed by name (a
+# missing file fails the configure step).
 add_library(field SHARED)
 target_include_directories(field PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(field
@@ -16,8 +17,7 @@ add_subdirectory(particles)
 add_subdirectory(case)
 add_subdirectory(run)
 add_subdirectory(output)
-foreach(module initial lbm vortex parallel)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+add_subdirectory(initial)
+add_subdirectory(lbm)
+add_subdirectory(vortex)
+add_subdirectory(parallel)

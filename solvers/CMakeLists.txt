@@ -1,5 +1,3 @@
-foreach(solver pic3d lbm3d vortex3d)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${solver}/CMakeLists.txt)
-    add_subdirectory(${solver})
-  endif()
-endforeach()
+add_subdirectory(pic3d)
+add_subdirectory(lbm3d)
+add_subdirectory(vortex3d)

@@ -1,6 +1,6 @@
 #pragma once
 // A postProcessing CSV read back whole (for plotting): the comment lines, the column names of
-// the header and the rows. Also whitespace-separated reference data (/work/shared/reference).
+// the header and the rows. Also whitespace-separated reference data (../shared/reference).
 #include <filesystem>
 #include <optional>
 #include <string>

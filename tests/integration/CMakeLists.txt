@@ -25,6 +25,6 @@ function(fieldkit_integration_test name script)
 endfunction()
 
 # One file per area, owned by whoever works on it.
-foreach(area pic3d setfields utilities lbm3d vortex3d reliability mpi cases)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
+foreach(area pic3d setfields utilities lbm3d vortex3d reliability mpi cases layers)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
 endforeach()

@@ -14,17 +14,15 @@ foreach(script vortex3d_covector_parallel vortex3d_vic_parallel vortex3d_paralle
 endforeach()
 # pic3d with -parallel: FLIP (rk2, nu > 0) and APIC (euler) on 1, 2 and 3 ranks against the serial
 # run (round-off; particles as a set), a restart from 2 ranks on 3, walls refused.
-if(TARGET pic3d AND TARGET setFields)
-  function(fieldkit_mpi_pic3d name)
-    fieldkit_integration_test(mpi_pic3d_${name} mpi/pic3d_parallel.sh TIMEOUT 180
-                              ARGS ${MPIEXEC_EXECUTABLE} ${ARGN})
-    set_tests_properties(mpi_pic3d_${name} PROPERTIES LABELS mpi PROCESSORS 2)
-  endfunction()
-  fieldkit_mpi_pic3d(parallel_flip_rk2_matches_serial flip rk2 0.02 ranks)
-  fieldkit_mpi_pic3d(parallel_apic_euler_matches_serial apic euler 0 ranks)
-  fieldkit_mpi_pic3d(restart_from_2_ranks_on_3_matches_serial apic rk2 0.02 restart)
-  fieldkit_mpi_pic3d(parallel_walls_refused apic euler 0 walls)
-endif()
+function(fieldkit_mpi_pic3d name)
+  fieldkit_integration_test(mpi_pic3d_${name} mpi/pic3d_parallel.sh TIMEOUT 180
+                            ARGS ${MPIEXEC_EXECUTABLE} ${ARGN})
+  set_tests_properties(mpi_pic3d_${name} PROPERTIES LABELS mpi PROCESSORS 2)
+endfunction()
+fieldkit_mpi_pic3d(parallel_flip_rk2_matches_serial flip rk2 0.02 ranks)
+fieldkit_mpi_pic3d(parallel_apic_euler_matches_serial apic euler 0 ranks)
+fieldkit_mpi_pic3d(restart_from_2_ranks_on_3_matches_serial apic rk2 0.02 restart)
+fieldkit_mpi_pic3d(parallel_walls_refused apic euler 0 walls)
 # SIGTERM to one rank and to mpirun: one consistent time, every rank ends (every solver).
 foreach(solver lbm3d vortex3d pic3d)
   fieldkit_integration_test(mpi_${solver}_sigterm mpi/sigterm_under_mpirun.sh TIMEOUT 180

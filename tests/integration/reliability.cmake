@@ -1,23 +1,16 @@
 # Reliability: bad input, signals, kills mid-write, exact restarts, blow-ups, failed writes
 # (scripts in reliability/; docs/RELIABILITY.md).
-if(TARGET pic3d AND TARGET lbm3d AND TARGET vortex3d AND TARGET setFields
-   AND TARGET fieldDiagnostics AND TARGET toVTK)
-  fieldkit_integration_test(bad_input_rejected_with_one_line reliability/bad_input.sh TIMEOUT 120)
-  fieldkit_integration_test(write_failures_keep_earlier_times reliability/write_failures.sh
-                            TIMEOUT 300)
-  fieldkit_integration_test(blowups_stop_and_keep_last_good_time reliability/blowups.sh
-                            TIMEOUT 300)
-  fieldkit_integration_test(lbm3d_signals_and_kills reliability/signals_and_kills.sh TIMEOUT 300
-                            ARGS lbm3d)
-  fieldkit_integration_test(vortex3d_signals_and_kills reliability/signals_and_kills.sh
-                            TIMEOUT 400 ARGS vortex3d)
-endif()
-if(TARGET pic3d AND TARGET setFields)
-  fieldkit_integration_test(pic3d_signals_and_kills reliability/pic3d_signals.sh TIMEOUT 300)
-  # fields.h5 through h5ls/h5dump (filters, superblock, shapes) and the log's lines.
-  fieldkit_integration_test(fields_h5_readable_by_hdf5_tools_and_log_is_openfoam_style
-                            reliability/h5_tools_and_log.sh TIMEOUT 60)
-endif()
-if(TARGET lbm3d AND TARGET fieldDiagnostics AND TARGET toVTK)
-  fieldkit_integration_test(libhdf5_damaged_attribute_no_crash reliability/libhdf5_regressions.sh TIMEOUT 400)
-endif()
+fieldkit_integration_test(bad_input_rejected_with_one_line reliability/bad_input.sh TIMEOUT 120)
+fieldkit_integration_test(write_failures_keep_earlier_times reliability/write_failures.sh
+                          TIMEOUT 300)
+fieldkit_integration_test(blowups_stop_and_keep_last_good_time reliability/blowups.sh
+                          TIMEOUT 300)
+fieldkit_integration_test(lbm3d_signals_and_kills reliability/signals_and_kills.sh TIMEOUT 300
+                          ARGS lbm3d)
+fieldkit_integration_test(vortex3d_signals_and_kills reliability/signals_and_kills.sh
+                          TIMEOUT 400 ARGS vortex3d)
+fieldkit_integration_test(pic3d_signals_and_kills reliability/pic3d_signals.sh TIMEOUT 300)
+# fields.h5 through h5ls/h5dump (filters, superblock, shapes) and the log's lines.
+fieldkit_integration_test(fields_h5_readable_by_hdf5_tools_and_log_is_openfoam_style
+                          reliability/h5_tools_and_log.sh TIMEOUT 60)
+fieldkit_integration_test(libhdf5_damaged_attribute_no_crash reliability/libhdf5_regressions.sh TIMEOUT 400)

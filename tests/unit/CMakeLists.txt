@@ -2,9 +2,6 @@
 # `unit_tests` builds them all (the sanitizer stage of scripts/test builds only this).
 add_custom_target(unit_tests)
 function(fieldkit_unit_test name)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-    return()
-  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE field GTest::gtest GTest::gtest_main ${ARGN})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

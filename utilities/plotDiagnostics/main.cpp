@@ -7,7 +7,7 @@
 // -csv: the CSV (relative to DIR/postProcessing, or a path); default diagnostics.csv, else
 // fieldDiagnostics.csv. Without -columns every column but time is plotted. One PNG per column,
 // postProcessing/<csv name>_<column>.png; with -reference, column N (default 2) of a
-// whitespace-separated file (time in column 1, as /work/shared/reference/*.dat) is drawn under
+// whitespace-separated file (time in column 1, as ../shared/reference/*.dat) is drawn under
 // each. Prints the paths it wrote.
 #include <iostream>
 #include <optional>

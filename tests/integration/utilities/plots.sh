@@ -4,7 +4,7 @@
 source "$(dirname "$0")/common.sh"
 $py "$here/make_case.py" tgv --cells 16 16 16 --times 0 0.5 1 1.5
 "$FIELDKIT_BIN/fieldDiagnostics" -case tgv >/dev/null
-# A reference file in the format of /work/shared/reference/*.dat: time, then values.
+# A reference file in the format of ../shared/reference/*.dat: time, then values.
 printf '# t E eps\n0 0.125 0.001\n0.5 0.1 0.002\n1 0.08 0.003\n' >ref.dat
 "$FIELDKIT_BIN/plotDiagnostics" -case tgv -columns "kineticEnergy dissipation" \
   -reference ref.dat >plots.txt
