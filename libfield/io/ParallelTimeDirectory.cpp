@@ -1,5 +1,6 @@
 #include "io/ParallelTimeDirectory.hpp"
 
+#include "io/TimeName.hpp"
 #include "parallel/OnRoot.hpp"
 
 namespace fieldkit::io {
@@ -8,17 +9,19 @@ using parallel::onRootThenShare;
 
 ParallelTimeDirectory::ParallelTimeDirectory(const std::filesystem::path& caseDir, double time,
                                              int precision, const parallel::Communicator& comm)
-    : comm_(comm) {
-    std::string path, name;
+    : ParallelTimeDirectory(caseDir, timeName(time, precision), comm) {}
+
+ParallelTimeDirectory::ParallelTimeDirectory(const std::filesystem::path& caseDir,
+                                             const std::string& name,
+                                             const parallel::Communicator& comm)
+    : comm_(comm), name_(name) {
+    std::string path;
     onRootThenShare(comm_, [&] {
-        writer_ = std::make_unique<TimeDirectoryWriter>(caseDir, time, precision);
+        writer_ = std::make_unique<TimeDirectoryWriter>(caseDir, name);
         path = writer_->path().string();
-        name = writer_->name();
     });
     comm_.broadcast(path);
-    comm_.broadcast(name);
     path_ = path;
-    name_ = name;
 }
 
 ParallelTimeDirectory::~ParallelTimeDirectory() = default;

@@ -19,6 +19,9 @@ public:
     // Collective.
     ParallelTimeDirectory(const std::filesystem::path& caseDir, double time, int precision,
                           const parallel::Communicator& comm);
+    // The same for a directory named `name`, the same on every rank (SolverRun's name).
+    ParallelTimeDirectory(const std::filesystem::path& caseDir, const std::string& name,
+                          const parallel::Communicator& comm);
     ~ParallelTimeDirectory(); // without commit, rank 0 removes the temporary
     ParallelTimeDirectory(const ParallelTimeDirectory&) = delete;
     ParallelTimeDirectory& operator=(const ParallelTimeDirectory&) = delete;

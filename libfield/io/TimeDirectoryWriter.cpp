@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <stdexcept>
 #include <sys/stat.h>
+#include <utility>
 
 #include "io/Posix.hpp"
 #include "io/TimeName.hpp"
@@ -13,7 +14,10 @@ namespace fieldkit::io {
 namespace fs = std::filesystem;
 
 TimeDirectoryWriter::TimeDirectoryWriter(const fs::path& caseDir, double time, int precision)
-    : caseDir_(caseDir), name_(timeName(time, precision)), target_(caseDir_ / name_),
+    : TimeDirectoryWriter(caseDir, timeName(time, precision)) {}
+
+TimeDirectoryWriter::TimeDirectoryWriter(const fs::path& caseDir, std::string name)
+    : caseDir_(caseDir), name_(std::move(name)), target_(caseDir_ / name_),
       temp_(temporaryFor(target_)) {
     std::error_code ignored;
     fs::remove_all(path(), ignored); // left by a crashed process that had our pid

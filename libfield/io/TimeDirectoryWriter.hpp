@@ -15,6 +15,8 @@ public:
     // Creates the hidden temporary for time `time` (named by timeName(time, precision)) in
     // `caseDir`, which must exist. Throws RunError naming the path and strerror.
     TimeDirectoryWriter(const std::filesystem::path& caseDir, double time, int precision = 6);
+    // The same for a directory named `name` (a solver run's name for its time: SolverRun).
+    TimeDirectoryWriter(const std::filesystem::path& caseDir, std::string name);
     // Without commit (an exception on the way), removes the temporary and what was written.
     ~TimeDirectoryWriter();
     TimeDirectoryWriter(const TimeDirectoryWriter&) = delete;

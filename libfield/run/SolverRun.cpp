@@ -54,15 +54,17 @@ SolverRun::SolverRun(const Case& c, std::string solver, Log& log,
     comm_.barrier();
     start_ = findStartTime(c);
     restarted_ = start_.value > c.control().startTime;
-    // Rows after the start time belong to a run being replaced. A run that is not a restart
-    // writes the start time's row itself, so that row goes too (else a run killed before its
-    // first write, then run again, would leave the start row twice).
-    const double margin = restarted_ ? 0.0 : 1e-9 * std::max(1.0, std::abs(start_.value));
-    if (comm_.isRoot()) io::truncatePostProcessing(c.dir(), start_.value - margin);
     installStopHandlers();
 }
 
 void SolverRun::startClock(double time, std::int64_t step) {
+    // Rows after the start time belong to a run being replaced. A run that is not a restart
+    // writes the start time's row itself, so that row goes too (else a run killed before its
+    // first write, then run again, would leave the start row twice).
+    const double margin = restarted_ ? 0.0 : 1e-9 * std::max(1.0, std::abs(time));
+    if (comm_.isRoot()) io::truncatePostProcessing(case_->dir(), time - margin);
+    namedTimes_ = {{start_.name, time}};
+    lastName_ = start_.name;
     clock_ = std::make_unique<TimeControl>(case_->control(), time, step);
     startStep_ = step;
     loopStart_ = std::chrono::steady_clock::now();
@@ -87,20 +89,36 @@ void SolverRun::writeTime(const FileWriter& writeFiles) {
     writeCpu_ += processCpuSeconds() - cpuStart;
 }
 
+std::string SolverRun::directoryName(double t) const {
+    // 17 significant digits tell every two doubles apart.
+    for (int digits = case_->control().timePrecision;; ++digits) {
+        const std::string name = io::timeName(t, digits);
+        const auto known = namedTimes_.find(name);
+        if (known == namedTimes_.end() || known->second == t || digits >= 17) return name;
+    }
+}
+
 void SolverRun::writeTimeFiles(const FileWriter& writeFiles) {
+    const double t = clock_->time();
+    const std::string name = directoryName(t);
+    const std::string rounded = io::timeName(t, case_->control().timePrecision);
+    if (comm_.isRoot() && name != rounded)
+        log_->info("Time " + name + ": its name at timePrecision would be " + rounded +
+                   ", that of the time " + io::timeName(namedTimes_.at(rounded), 17) +
+                   " (more digits, OpenFOAM's rule)");
     if (!comm_.isParallel()) {
-        io::TimeDirectoryWriter writer(case_->dir(), clock_->time(),
-                                       case_->control().timePrecision);
+        io::TimeDirectoryWriter writer(case_->dir(), name);
         writeFiles(writer.path(), metaNow());
         writer.commit();
         writeXdmfIndex(case_->dir(), case_->grid());
-        return;
+    } else {
+        io::ParallelTimeDirectory dir(case_->dir(), name, comm_);
+        writeFiles(dir.path(), metaNow());
+        dir.commit();
+        parallel::onRootThenShare(comm_, [&] { writeXdmfIndex(case_->dir(), case_->grid()); });
     }
-    io::ParallelTimeDirectory dir(case_->dir(), clock_->time(), case_->control().timePrecision,
-                                  comm_);
-    writeFiles(dir.path(), metaNow());
-    dir.commit();
-    parallel::onRootThenShare(comm_, [&] { writeXdmfIndex(case_->dir(), case_->grid()); });
+    namedTimes_[name] = t;
+    lastName_ = name;
 }
 
 bool SolverRun::stopRequested() {
@@ -112,7 +130,7 @@ void SolverRun::reportStep(const std::string& summary, bool written) {
     if (!comm_.isRoot()) return;
     if (written) {
         if (progress_) progress_->finish();
-        log_->time(io::timeName(clock_->time(), case_->control().timePrecision));
+        log_->time(lastName_);
         log_->info(summary);
         log_->executionTime();
         progress_ =
@@ -176,8 +194,7 @@ void SolverRun::finish(const std::string& closing) {
     if (progress_) progress_->finish();
     // Serially the flag itself (as before: also a signal after the last step's check).
     if (stopping_ || (!comm_.isParallel() && fieldkit::stopRequested()))
-        log_->info("Stopped by signal: wrote time " +
-                   io::timeName(clock_->time(), case_->control().timePrecision));
+        log_->info("Stopped by signal: wrote time " + lastName_);
     if (!closing.empty()) log_->info(closing);
     if (!timeLoop.empty()) log_->info(timeLoop);
     if (!communication.empty()) log_->info(communication);

@@ -1,8 +1,9 @@
 #pragma once
 // What every solver does around its time loop: find the start time (startTime or the newest
 // complete time), clear a crashed run's temporaries, cut postProcessing/*.csv back to the start
-// time on a restart, catch SIGINT/SIGTERM, and write each time directory atomically with the
-// case's XDMF index refreshed after it.
+// time's recorded value on a restart, catch SIGINT/SIGTERM, and write each time directory
+// atomically with the case's XDMF index refreshed after it, under a name no other time of the
+// run has (OpenFOAM's rule: more digits than timePrecision where two times would share one).
 //
 // On the ranks of a parallel run (a Communicator from parallel::MpiSession) every rank makes the
 // SolverRun: rank 0 alone clears temporaries, cuts the CSVs, prints the log and progress and
@@ -12,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -40,7 +42,9 @@ public:
     bool restarted() const { return restarted_; }
     io::FileMeta metaNow() const;
 
-    // Starts the clock at the start directory's time and step (read by the solver from it).
+    // Starts the clock at the start directory's recorded time and step (read by the solver from
+    // it), and cuts postProcessing/*.csv after that time: a restart keeps every row up to and
+    // including its start (the name is rounded to timePrecision; the recorded time is exact).
     void startClock(double time, std::int64_t step);
     TimeControl& clock() { return *clock_; }
     const TimeControl& clock() const { return *clock_; }
@@ -63,6 +67,9 @@ public:
 
 private:
     void writeTimeFiles(const FileWriter& writeFiles);
+    // The directory name of time t: timeName at timePrecision digits, with more digits while
+    // that name is the start's or an earlier write's of another time.
+    std::string directoryName(double t) const;
 
     const Case* case_;
     parallel::Communicator comm_;
@@ -72,6 +79,8 @@ private:
     io::TimeEntry start_;
     bool restarted_ = false;
     std::unique_ptr<TimeControl> clock_;
+    std::map<std::string, double> namedTimes_; // the start's and this run's directory names
+    std::string lastName_;                     // of the last time written
     // The time loop's clocks, from startClock: wall and process CPU time, and the part of
     // both spent in writeTime, for finish's "Time loop" line (what scripts/scaling reads).
     std::int64_t startStep_ = 0;

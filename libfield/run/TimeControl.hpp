@@ -1,10 +1,12 @@
 #pragma once
 // The run's clock: the current time and step, the step size (fixed, or adaptive from maxCo
-// and clipped so that write times are hit exactly), and when to write.
+// and clipped so that write times and endTime are hit exactly), and when to write.
 //
-// With a fixed deltaT a write happens at the step nearest each write time
-// startTime + k writeInterval. The time is accumulated step by step, and a restart continues
-// from the stored time and step, so a restarted run takes bit-identical steps.
+// With a fixed deltaT the run ends at the step nearest endTime (it steps while
+// t < endTime − ½ deltaT, OpenFOAM's rule), and a write happens at the step nearest each write
+// time startTime + k writeInterval. The time is accumulated step by step, and a restart
+// continues from the stored time and step, so a restarted run takes bit-identical steps; its
+// next write is the first write time after the stored time.
 #include <cstdint>
 #include <optional>
 
@@ -30,7 +32,10 @@ public:
     bool advance(double dt);
 
 private:
-    long writeIndex(double t) const; // index k of the write time nearest t
+    long writtenIndex(double t) const; // index k of the last write time a run at t has written
+    double writeTime(long k) const {
+        return control_.startTime + double(k) * control_.writeInterval;
+    }
 
     ControlSettings control_;
     double time_;

@@ -14,3 +14,9 @@ fieldkit_integration_test(pic3d_signals_and_kills reliability/pic3d_signals.sh T
 fieldkit_integration_test(fields_h5_readable_by_hdf5_tools_and_log_is_openfoam_style
                           reliability/h5_tools_and_log.sh TIMEOUT 60)
 fieldkit_integration_test(libhdf5_damaged_attribute_no_crash reliability/libhdf5_regressions.sh TIMEOUT 400)
+# Exact time keeping (issue 16): endTime by OpenFOAM's rule (115200 steps of 1/1920 to 60),
+# restarts from 150.0025 and from SIGTERM that end byte-identical to the uninterrupted run.
+foreach(solver lbm3d pic3d vortex3d)
+  fieldkit_integration_test(${solver}_time_keeping_end_time_and_exact_restarts
+                            reliability/time_keeping.sh TIMEOUT 300 ARGS ${solver})
+endforeach()

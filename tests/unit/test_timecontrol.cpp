@@ -87,3 +87,73 @@ TEST(TimeControl, RestartFromAWrittenTimeTakesBitIdenticalSteps) {
     for (std::size_t n = 0; n < resumed.times.size(); ++n)
         EXPECT_EQ(resumed.times[n], times[n + std::size_t(restartStep)]); // bit-identical
 }
+
+// Issue 16: with a fixed deltaT the run ends at the step nearest endTime (OpenFOAM's rule),
+// however the accumulated time rounds: 1/1920 is not a binary fraction and 115200 of them sum
+// to a little less than 60, which used to cost a 115201st step.
+TEST(TimeControl, FixedStepEndsAtTheStepNearestEndTime) {
+    const struct {
+        double deltaT, endTime;
+        std::size_t steps;
+    } cases[] = {{1.0 / 1920, 60, 115200}, {0.0025, 60, 24000}, {0.0025, 150, 60000},
+                 {0.1, 1.0, 10},           {0.3, 1.0, 3},       {0.3, 1.1, 4}};
+    for (const auto& c : cases) {
+        const auto t = run(TimeControl(control(c.deltaT, 1.0, c.endTime), 0.0, 0));
+        EXPECT_EQ(t.times.size(), c.steps) << "deltaT " << c.deltaT << ", endTime " << c.endTime;
+        EXPECT_LE(std::abs(t.times.back() - c.endTime), 0.5 * c.deltaT);
+        EXPECT_EQ(t.written.back(), t.times.back()); // the end is written
+    }
+}
+
+// The step nearest each write time is written, and only it: one write per interval.
+TEST(TimeControl, FixedStepWritesEveryIntervalOnceToTheEnd) {
+    const auto t = run(TimeControl(control(1.0 / 1920, 1.0, 60), 0.0, 0));
+    ASSERT_EQ(t.written.size(), 60u);
+    for (std::size_t k = 0; k < 60; ++k)
+        EXPECT_NEAR(t.written[k], double(k + 1), 0.5 / 1920) << "write " << k;
+}
+
+// A maxCo run ends exactly at endTime and hits every write time exactly, whatever the steps.
+TEST(TimeControl, AdaptiveRunEndsExactlyAtEndTime) {
+    for (const double stable : {0.07, 0.3, 0.6, 1.0 / 3, 0.0123456789}) {
+        const auto t = run(TimeControl(control(1.0, 0.7, 2.3, 0.5), 0.0, 0), stable);
+        EXPECT_EQ(t.times.back(), 2.3) << "stable step " << stable;
+        for (std::size_t k = 0; k + 1 < t.written.size(); ++k)
+            EXPECT_EQ(t.written[k], 0.7 * double(k + 1)) << "stable step " << stable;
+    }
+}
+
+// A restart from a time written on a signal in the second half of an interval writes the next
+// regular time (a stop at 103.8525 with writeInterval 1 writes 104 next), fixed and adaptive.
+TEST(TimeControl, RestartFromASignalTimeWritesTheNextWriteTime) {
+    for (const bool adaptive : {false, true}) {
+        const ControlSettings c =
+            control(0.0025, 1.0, 106, adaptive ? std::optional<double>(0.5) : std::nullopt);
+        TimeControl full(c, 0.0, 0);
+        std::vector<double> written;
+        double signalTime = 0;
+        std::int64_t signalStep = 0;
+        while (full.running()) {
+            if (full.advance(full.deltaT(0.0025))) written.push_back(full.time());
+            if (full.step() == 41541) signalTime = full.time(), signalStep = full.step();
+        }
+        ASSERT_NEAR(signalTime, 103.8525, 1e-9);
+        const auto rest = run(TimeControl(c, signalTime, signalStep), 0.0025);
+        const std::vector<double> after(written.end() - std::ptrdiff_t(rest.written.size()),
+                                        written.end());
+        EXPECT_EQ(rest.written, after) << (adaptive ? "maxCo" : "fixed deltaT");
+        ASSERT_FALSE(rest.written.empty());
+        EXPECT_NEAR(rest.written.front(), 104, 0.00125);
+    }
+}
+
+// A restart from the end of a run that over-stepped (a directory 150.0025 written by the old
+// rule) continues with the write after it; a clock started past endTime takes no step.
+TEST(TimeControl, RestartPastAWriteTimeWritesTheNextOne) {
+    const ControlSettings c = control(0.0025, 1.0, 152);
+    const auto rest = run(TimeControl(c, 150.0025, 60001));
+    ASSERT_EQ(rest.written.size(), 2u);
+    EXPECT_NEAR(rest.written[0], 151, 0.00125);
+    EXPECT_NEAR(rest.written[1], 152, 0.00125);
+    EXPECT_TRUE(run(TimeControl(control(0.0025, 1.0, 150), 150.0025, 60001)).times.empty());
+}

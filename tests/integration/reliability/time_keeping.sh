@@ -1,0 +1,5 @@
+#!/usr/bin/env bash
+# Exact time keeping for one solver (time_keeping.py, issue 16). Argument: the solver.
+set -euo pipefail
+rm -rf "$FIELDKIT_SCRATCH" && mkdir -p "$FIELDKIT_SCRATCH"
+exec /usr/bin/python3 "$FIELDKIT_SOURCE/tests/integration/reliability/time_keeping.py" "$1"
