@@ -1,1 +1,1 @@
-target_sources(field PRIVATE Diagnostics.cpp DiagnosticsCsv.cpp EnergyRate.cpp)
+target_sources(field PRIVATE Diagnostics.cpp EnergyRate.cpp)

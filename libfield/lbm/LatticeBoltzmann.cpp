@@ -8,8 +8,6 @@
 
 #include "core/Allocation.hpp"
 #include "core/Loop.hpp"
-#include "io/FieldFile.hpp"
-#include "io/ParallelFieldFile.hpp"
 #include "lbm/PopulationHalo.hpp"
 #include "lbm/Storage.hpp"
 #include "lbm/StreamCollide.hpp"
@@ -228,15 +226,7 @@ public:
     }
     bool storesDeviations() const override { return storesDeviation<T>; }
 
-    void writePopulations(io::FieldFileWriter& file, const std::string& name) const override {
-        file.writeComponentMajor(name, populationField());
-    }
-    void writePopulations(io::ParallelFieldFileWriter& file,
-                          const std::string& name) const override {
-        file.writeComponentMajor(name, populationField());
-    }
-
-    Field<T> populationField() const {
+    PopulationField populations() const override {
         Field<T> out(grid_, L::Q);
         const T* f = current();
         auto v = out.view();
@@ -247,23 +237,20 @@ public:
             const bool fluid = isFluid(i, j, k);
             for (int q = 0; q < L::Q; ++q) v(i, j, k, q) = fluid ? f[offset_[q] + n] : T(0);
         });
-        return out;
+        return PopulationField(std::move(out));
     }
 
-    void readPopulations(const io::FieldFileReader& file, const std::string& name,
-                         bool fileHoldsDeviations) override {
-        Field<T> in(grid_, L::Q);
-        file.readComponentMajor(name, in);
+    void setPopulations(const PopulationField& field, bool holdsDeviations) override {
+        const Field<T>& in = std::get<Field<T>>(field);
         T* f = current();
-        const auto v = std::as_const(in).view();
-        const bool convert = fileHoldsDeviations != storesDeviation<T>;
+        const auto v = in.view();
+        const bool convert = holdsDeviations != storesDeviation<T>;
         forEachNode(grid_.local(), [&](int i, int j, int k) {
             const std::int64_t n = node(i, j, k);
             for (int q = 0; q < L::Q; ++q) {
                 const double w = L::w[std::size_t(q)];
-                f[offset_[q] + n] = convert
-                                        ? T(double(v(i, j, k, q)) + (fileHoldsDeviations ? w : -w))
-                                        : v(i, j, k, q);
+                f[offset_[q] + n] =
+                    convert ? T(double(v(i, j, k, q)) + (holdsDeviations ? w : -w)) : v(i, j, k, q);
             }
         });
     }

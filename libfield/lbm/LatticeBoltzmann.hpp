@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <variant>
 
 #include "core/Field.hpp"
 #include "core/Grid.hpp"
@@ -17,12 +18,6 @@
 #include "lbm/BoundaryLinks.hpp"
 #include "lbm/Collision.hpp"
 #include "lbm/Lattice.hpp"
-
-namespace fieldkit::io {
-class FieldFileWriter;
-class FieldFileReader;
-class ParallelFieldFileWriter;
-} // namespace fieldkit::io
 
 namespace fieldkit::parallel {
 class Communicator;
@@ -33,6 +28,9 @@ namespace fieldkit::lbm {
 
 enum class Precision { float64, float32 };
 enum class Streaming { twoLattice, inPlace };
+
+// The populations of this rank's nodes as a field of Q components in storage precision.
+using PopulationField = std::variant<Field<double>, Field<float>>;
 
 struct LbmSettings {
     LatticeType lattice = LatticeType::D3Q19;
@@ -90,20 +88,17 @@ public:
     virtual double population(int q, int i, int j, int k) const = 0;
     virtual void setPopulation(int q, int i, int j, int k, double value) = 0;
 
-    // The populations as a (Q, nz, ny, nx) dataset in storage precision, and back (bit-exact),
-    // in the natural order f_q(x) for both streamings: a restart continues bit-identically with
-    // either, since an in-place lattice's even and odd steps compute the same values. The
-    // dataset holds what the slots hold: f_q, or f_q − w_q when storesDeviations() (FP32,
-    // Storage.hpp). Solid nodes are written as 0.
-    virtual void writePopulations(io::FieldFileWriter& file, const std::string& name) const = 0;
-    virtual void writePopulations(io::ParallelFieldFileWriter& file,
-                                  const std::string& name) const = 0; // collective
+    // The populations as a Q-component field in storage precision, and back (bit-exact), in the
+    // natural order f_q(x) for both streamings: a restart continues bit-identically with either,
+    // since an in-place lattice's even and odd steps compute the same values. The field holds
+    // what the slots hold: f_q, or f_q − w_q when storesDeviations() (FP32, Storage.hpp).
+    // Solid nodes hold 0. The solver writes it as the (Q, nz, ny, nx) dataset `f`.
+    virtual PopulationField populations() const = 0;
     // Bytes this rank sends to its neighbours per step (0 serially).
     virtual std::int64_t haloBytesPerStep() const = 0;
-    // fileHoldsDeviations: the dataset holds f_q − w_q (else f_q, converted where the
-    // storage differs).
-    virtual void readPopulations(const io::FieldFileReader& file, const std::string& name,
-                                 bool fileHoldsDeviations) = 0;
+    // f of populations()' precision; holdsDeviations: f holds f_q − w_q (else f_q, converted
+    // where the storage differs).
+    virtual void setPopulations(const PopulationField& f, bool holdsDeviations) = 0;
     virtual bool storesDeviations() const = 0;
 };
 

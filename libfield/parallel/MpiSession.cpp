@@ -1,11 +1,8 @@
 #include "parallel/MpiSession.hpp"
 
-#include <fftw3-mpi.h>
-
 #include <cstdlib>
 
 #include "core/Error.hpp"
-#include "spectral/Fftw.hpp"
 
 namespace fieldkit::parallel {
 
@@ -22,15 +19,11 @@ MpiSession::MpiSession(int& argc, char**& argv, bool parallel) {
     }
     // Errors come back as codes (turned into RunError by checkMpi) instead of aborting.
     MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
-    fftw::initThreads(); // FFTW: threads before fftw_mpi_init, for OpenMP inside ranks
-    fftw_mpi_init();
     comm_ = Communicator::world();
 }
 
 MpiSession::~MpiSession() {
-    if (!active_) return;
-    fftw_mpi_cleanup();
-    MPI_Finalize();
+    if (active_) MPI_Finalize();
 }
 
 void MpiSession::abort(int code) const {

@@ -1,8 +1,9 @@
 #pragma once
 // Owns MPI's lifetime for a run given -parallel: MPI_Init_thread (MPI_THREAD_FUNNELED: OpenMP
-// threads inside a rank, MPI calls from the master thread only) and fftw_mpi_init in the
-// constructor, fftw_mpi_cleanup and MPI_Finalize in the destructor. Without -parallel it does
-// nothing and communicator() is the serial stand-in, so serial runs never touch MPI.
+// threads inside a rank, MPI calls from the master thread only) in the constructor, MPI_Finalize
+// in the destructor. Without -parallel it does nothing and communicator() is the serial
+// stand-in, so serial runs never touch MPI. FFTW-MPI has its own session (spectral/FftwMpi.hpp),
+// made right after this one.
 #include "parallel/Communicator.hpp"
 
 namespace fieldkit::parallel {

@@ -1,1 +1,1 @@
-target_sources(field PRIVATE Log.cpp Main.cpp Signals.cpp SolverRun.cpp TimeControl.cpp)
+target_sources(field PRIVATE Log.cpp Main.cpp Signals.cpp SolverRun.cpp StopFlag.cpp TimeControl.cpp)

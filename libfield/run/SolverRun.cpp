@@ -11,9 +11,9 @@
 #include "io/TimeName.hpp"
 #include "output/XdmfIndex.hpp"
 #include "parallel/OnRoot.hpp"
-#include "parallel/StopFlag.hpp"
 #include "parallel/Traffic.hpp"
 #include "run/Signals.hpp"
+#include "run/StopFlag.hpp"
 
 namespace fieldkit {
 
@@ -122,7 +122,7 @@ void SolverRun::writeTimeFiles(const FileWriter& writeFiles) {
 }
 
 bool SolverRun::stopRequested() {
-    stopping_ = parallel::stopRequestedOnAnyRank(comm_);
+    stopping_ = stopRequestedOnAnyRank(comm_);
     return stopping_;
 }
 

@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <optional>
+#include <variant>
 
 #include "core/Loop.hpp"
 #include "io/FieldFile.hpp"
@@ -115,7 +116,9 @@ Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup&
         // Files without the attribute (before FP32 stored deviations) hold f_q.
         const bool deviations =
             in.hasAttribute("fHolds") && in.attribute<std::string>("fHolds") == fHoldsDeviations;
-        lbm.readPopulations(in, "f", deviations);
+        lbm::PopulationField f = lbm.populations(); // of the lattice's storage precision
+        std::visit([&](auto& field) { in.readComponentMajor("f", field); }, f);
+        lbm.setPopulations(f, deviations);
         if (comm.anyTrue(!lbm.allFinite()))
             throw InputError(fields.string() + ": dataset 'f' holds a non-finite value");
         start.fromPopulations = true;
@@ -189,7 +192,7 @@ void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, 
     if (s.writeStress) out.write("stress", stress);
     if (solid) out.write("solid", *solid);
     if (solidDistance) out.write("solidDistance", *solidDistance);
-    lbm.writePopulations(out, "f");
+    std::visit([&](const auto& field) { out.writeComponentMajor("f", field); }, lbm.populations());
     out.close();
 }
 

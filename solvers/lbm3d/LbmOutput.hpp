@@ -6,9 +6,9 @@
 #include <memory>
 
 #include "LbmSetup.hpp"
-#include "diagnostics/DiagnosticsCsv.hpp"
 #include "diagnostics/EnergyRate.hpp"
 #include "io/Csv.hpp"
+#include "output/DiagnosticsCsv.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "spectral/DistributedSpectral.hpp"

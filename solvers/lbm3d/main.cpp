@@ -19,6 +19,7 @@
 #include "parallel/SlabDecomposition.hpp"
 #include "run/Main.hpp"
 #include "run/SolverRun.hpp"
+#include "spectral/FftwMpi.hpp"
 
 using namespace fieldkit;
 using namespace fieldkit::lbm3d;
@@ -141,6 +142,7 @@ int main(int argc, char* argv[]) {
     return runMain("lbm3d", [&] {
         const CommandLine commandLine = parseCommandLine(argc, argv, lbm3dApplication());
         const parallel::MpiSession mpi(argc, argv, commandLine.parallel);
+        const fftw::MpiSession fftwMpi(mpi.communicator());
         return parallel::runOnRanks("lbm3d", mpi,
                                     [&] { return runLbm3d(commandLine, mpi.communicator()); });
     });

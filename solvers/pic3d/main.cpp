@@ -13,14 +13,15 @@
 #include "PicSteps.hpp"
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
-#include "diagnostics/DiagnosticsCsv.hpp"
 #include "diagnostics/EnergyRate.hpp"
+#include "output/DiagnosticsCsv.hpp"
 #include "parallel/RankMain.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "particles/Kernels.hpp"
 #include "run/Main.hpp"
 #include "run/SolverRun.hpp"
 #include "spectral/DistributedSpectral.hpp"
+#include "spectral/FftwMpi.hpp"
 #include "spectral/Spectral.hpp"
 
 using namespace fieldkit;
@@ -196,6 +197,7 @@ int main(int argc, char* argv[]) {
     return runMain("pic3d", [&] {
         const CommandLine commandLine = parseCommandLine(argc, argv, pic3dApplication());
         const parallel::MpiSession mpi(argc, argv, commandLine.parallel);
+        const fftw::MpiSession fftwMpi(mpi.communicator());
         return parallel::runOnRanks("pic3d", mpi,
                                     [&] { return runPic3d(commandLine, mpi.communicator()); });
     });

@@ -15,12 +15,13 @@
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
 #include "case/SolverDictionaries.hpp"
-#include "diagnostics/DiagnosticsCsv.hpp"
+#include "output/DiagnosticsCsv.hpp"
 #include "parallel/RankMain.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "run/Main.hpp"
 #include "run/SolverRun.hpp"
 #include "spectral/DistributedSpectral.hpp"
+#include "spectral/FftwMpi.hpp"
 #include "vortex/VortexTransfer.hpp"
 
 using namespace fieldkit;
@@ -188,6 +189,7 @@ int main(int argc, char* argv[]) {
     return runMain("vortex3d", [&] {
         const CommandLine commandLine = parseCommandLine(argc, argv, vortex3dApplication());
         const parallel::MpiSession mpi(argc, argv, commandLine.parallel);
+        const fftw::MpiSession fftwMpi(mpi.communicator());
         return parallel::runOnRanks("vortex3d", mpi,
                                     [&] { return runVortex3d(commandLine, mpi.communicator()); });
     });

@@ -9,6 +9,7 @@
 
 #include "MpiTest.hpp"
 #include "parallel/MpiSession.hpp"
+#include "spectral/FftwMpi.hpp"
 
 namespace fieldkit::test {
 
@@ -38,6 +39,7 @@ std::filesystem::path sharedScratch(const std::string& name) {
 
 int main(int argc, char** argv) {
     auto session = std::make_unique<fieldkit::parallel::MpiSession>(argc, argv, true);
+    const fieldkit::fftw::MpiSession fftwMpi(session->communicator());
     fieldkit::test::session = session.get();
     ::testing::InitGoogleTest(&argc, argv);
     if (!session->communicator().isRoot()) {

@@ -18,6 +18,7 @@
 #include "io/TimeDirectories.hpp"
 #include "parallel/MpiSession.hpp"
 #include "parallel/SlabDecomposition.hpp"
+#include "spectral/FftwMpi.hpp"
 
 using namespace fieldkit;
 namespace fs = std::filesystem;
@@ -74,6 +75,7 @@ ParticleSet share(const ParticleSet& all, const parallel::Communicator& comm) {
 
 int main(int argc, char** argv) {
     parallel::MpiSession session(argc, argv, true);
+    const fftw::MpiSession fftwMpi(session.communicator());
     const auto& comm = session.communicator();
     if (argc != 7) {
         if (comm.isRoot()) std::fprintf(stderr, "usage: copy_case_parallel SRC DST NX NY NZ L\n");

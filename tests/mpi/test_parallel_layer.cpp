@@ -11,8 +11,8 @@
 #include "parallel/Halo.hpp"
 #include "parallel/ParticleMigration.hpp"
 #include "parallel/SlabDecomposition.hpp"
-#include "parallel/StopFlag.hpp"
 #include "run/Signals.hpp"
+#include "run/StopFlag.hpp"
 
 using namespace fieldkit;
 using fieldkit::test::world;
@@ -297,7 +297,7 @@ TEST(ParticleMigration, EveryParticleEndsOnItsOwnerOnceInStableOrder) {
 // Last in this file: the process-wide stop flag stays set.
 TEST(StopFlag, SignalOnOneRankStopsEveryRankAfterTheSameStep) {
     const auto& comm = world();
-    EXPECT_FALSE(parallel::stopRequestedOnAnyRank(comm));
+    EXPECT_FALSE(stopRequestedOnAnyRank(comm));
     if (comm.rank() == comm.size() - 1) requestStop(); // as SIGTERM reaching one rank first
-    EXPECT_TRUE(parallel::stopRequestedOnAnyRank(comm));
+    EXPECT_TRUE(stopRequestedOnAnyRank(comm));
 }

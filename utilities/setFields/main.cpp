@@ -10,9 +10,9 @@
 
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
-#include "case/SetFieldsDict.hpp"
 #include "case/SolverDictionaries.hpp"
 #include "diagnostics/Diagnostics.hpp"
+#include "initial/SetFieldsDict.hpp"
 #include "initial/StartState.hpp"
 #include "io/FieldFile.hpp"
 #include "io/ParticleFile.hpp"

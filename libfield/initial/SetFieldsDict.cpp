@@ -1,4 +1,4 @@
-#include "case/SetFieldsDict.hpp"
+#include "initial/SetFieldsDict.hpp"
 
 #include <algorithm>
 #include <map>

@@ -1,4 +1,4 @@
-#include "diagnostics/DiagnosticsCsv.hpp"
+#include "output/DiagnosticsCsv.hpp"
 
 #include "io/Csv.hpp"
 

@@ -5,9 +5,9 @@
 // write the same time and exit together. The serial stand-in returns the local flag.
 #include "parallel/Communicator.hpp"
 
-namespace fieldkit::parallel {
+namespace fieldkit {
 
 // Collective: true on every rank if any rank was asked to stop.
-bool stopRequestedOnAnyRank(const Communicator& comm);
+bool stopRequestedOnAnyRank(const parallel::Communicator& comm);
 
-} // namespace fieldkit::parallel
+} // namespace fieldkit
