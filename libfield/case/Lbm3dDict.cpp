@@ -16,9 +16,9 @@ DictionarySchema lbm3dDictSchema() {
         "and controlDict's deltaT is not used (the log says so)",
         greaterThan(0.5));
     s.choice("precision", {"double", "float"}, "double", "storage precision of the populations");
-    s.choice("streaming", {"twoLattice", "inPlace"}, "twoLattice",
-             "population storage: two buffers, or one (in place, the AA pattern: half the memory, "
-             "the same results bit for bit)");
+    s.choice("streaming", {"twoLattice", "inPlace"}, "inPlace",
+             "population storage: one buffer (in place, the AA pattern: half the memory, faster, "
+             "the same results bit for bit; the default, once twoLattice), or two");
     s.choice("obstacleBoundary", {"halfwayBounceBack", "bouzidi"}, "halfwayBounceBack",
              "links into obstacles: half-way bounce-back (the wall midway between the nodes), or "
              "Bouzidi's linear interpolated bounce-back with the wall where the start time's "

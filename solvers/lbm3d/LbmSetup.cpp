@@ -76,6 +76,7 @@ Setup readSetup(const Case& c) {
                                    "is free streaming without forces)");
     s.lattice.streaming = d.get<std::string>("streaming") == "inPlace" ? lbm::Streaming::inPlace
                                                                        : lbm::Streaming::twoLattice;
+    s.streamingByDefault = !d.isSet("streaming");
 
     s.faces = latticeFaces(g, s.units);
     s.diagnosticsInterval = d.get<int>("diagnosticsInterval");

@@ -16,6 +16,7 @@ struct Setup {
     lbm::LatticeFaces faces;
     ControlSettings control; // controlDict, with the step actually taken
     bool tauGiven = false;
+    bool streamingByDefault = false; // lbm3dDict does not set streaming (the log says the default)
     int diagnosticsInterval = 100;
     std::optional<double> referenceVelocity, referenceArea;
     bool writeStress = false;

@@ -89,6 +89,10 @@ int runLbm3d(const CommandLine& commandLine, const parallel::Communicator& comm)
                << " bytes sent per step by rank 0";
     log.info(memory.str());
     if (setup.tauGiven) log.info("tau from lbm3dDict fixes deltaT; controlDict deltaT is not used");
+    if (setup.streamingByDefault)
+        log.info("Note: streaming = inPlace is now the default (it was twoLattice: the results "
+                 "are the same bit for bit, in half the memory); lbm3dDict streaming = twoLattice "
+                 "keeps two lattices");
     if (mach.warning) log.warning(*mach.warning);
     log.info("");
 
