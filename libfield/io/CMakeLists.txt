@@ -12,6 +12,5 @@ target_sources(field PRIVATE
   TimeDirectoryWriter.cpp
   TimeName.cpp
   WriteFault.cpp)
-# Collective (MPI-IO) writers of the same files, for runs on several ranks (issue 8).
-target_sources(field PRIVATE ParallelFieldFile.cpp ParallelHdf5.cpp ParallelParticleFile.cpp
-                             ParallelTimeDirectory.cpp)
+# The MPI-IO side of Hdf5.cpp, for the collective writes of FieldFile and ParticleFile.
+target_sources(field PRIVATE ParallelHdf5.cpp)

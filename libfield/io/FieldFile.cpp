@@ -4,6 +4,7 @@
 
 #include "io/FieldLayout.hpp"
 #include "io/Hdf5.hpp"
+#include "io/ParallelHdf5.hpp"
 #include "io/WriteFault.hpp"
 
 namespace fieldkit::io {
@@ -36,19 +37,21 @@ struct FieldFileWriter::Impl {
     h5::Context ctx;
     Grid grid;
     h5::Handle file;
+    parallel::Communicator comm = parallel::Communicator::serial();
 };
 
-FieldFileWriter::FieldFileWriter(const fs::path& path, const Grid& grid, const FileMeta& meta)
+FieldFileWriter::FieldFileWriter(const fs::path& path, const Grid& grid, const FileMeta& meta,
+                                 const parallel::Communicator& comm)
     : impl_(std::make_unique<Impl>()) {
-    if (!(grid.local() == grid.global()))
+    if (!comm.isParallel() && !(grid.local() == grid.global()))
         throw std::logic_error("FieldFileWriter: " + path.string() +
-                               ": parallel (MPI-IO) writes are not implemented; the grid's local "
-                               "box must be the whole grid");
+                               ": a slab of the grid needs the communicator of its ranks");
     impl_->path = path;
     impl_->ctx = {path.string(), false};
     impl_->grid = grid;
-    impl_->file = h5::createFile(path);
-    beforeWrite(path); // the header attributes count as one write
+    impl_->comm = comm;
+    impl_->file = comm.isParallel() ? h5::createParallelFile(path, comm) : h5::createFile(path);
+    beforeCollectiveWrite(path, comm); // the header attributes count as one write
     h5::writeMeta(impl_->file.get(), impl_->ctx, grid, meta);
 }
 
@@ -66,16 +69,22 @@ void FieldFileWriter::writeField(const std::string& name, const Field<T>& field,
         throw std::logic_error("FieldFileWriter: " + m.path.string() + " is closed");
     if (field.grid().cells() != m.grid.cells() || !(field.interior() == m.grid.local()))
         throw std::invalid_argument("FieldFileWriter: field '" + name + "' for " + m.path.string() +
-                                    " is not on the file's grid");
+                                    " is not on the file's grid (this rank's slab of it)");
     const Layout l = layoutOf(m.grid, field, componentMajor);
     std::vector<T> packed;
     if (l.packed) packed = pack(field);
     const h5::ElementType type = h5::elementType<T>();
+    const void* data =
+        l.packed ? static_cast<const void*>(packed.data()) : static_cast<const void*>(field.data());
+    if (m.comm.isParallel()) beforeCollectiveWrite(m.path, m.comm);
     h5::Handle dataset = h5::createDataset(m.file.get(), m.ctx, name, type, l.fileDims);
     h5::Handle fileSpace = h5::selectBlock(l.fileDims, l.fileStart, l.fileCount);
     h5::Handle memSpace = h5::selectBlock(l.memDims, l.memStart, l.memCount);
-    h5::write(dataset.get(), m.ctx, name, type.memory, memSpace.get(), fileSpace.get(),
-              l.packed ? packed.data() : field.data());
+    if (m.comm.isParallel())
+        h5::writeCollective(dataset.get(), m.ctx, name, type.memory, memSpace.get(),
+                            fileSpace.get(), data);
+    else // counts the write itself (h5::write)
+        h5::write(dataset.get(), m.ctx, name, type.memory, memSpace.get(), fileSpace.get(), data);
     if (dataset.close() < 0) m.ctx.fail("dataset '" + name + "': cannot write"); // flushes chunks
 }
 
@@ -96,27 +105,27 @@ void FieldFileWriter::writeComponentMajor(const std::string& name, const Field<f
 }
 
 void FieldFileWriter::writeAttribute(const std::string& name, double value) {
-    beforeWrite(impl_->path);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {},
                        &value);
 }
 void FieldFileWriter::writeAttribute(const std::string& name, std::int64_t value) {
-    beforeWrite(impl_->path);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_STD_I64LE, H5T_NATIVE_INT64, {},
                        &value);
 }
 void FieldFileWriter::writeAttribute(const std::string& name, const std::string& value) {
-    beforeWrite(impl_->path);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeStringAttribute(impl_->file.get(), impl_->ctx, name, value);
 }
 void FieldFileWriter::writeAttribute(const std::string& name, const std::vector<double>& values) {
-    beforeWrite(impl_->path);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
                        {values.size()}, values.data());
 }
 void FieldFileWriter::writeAttribute(const std::string& name,
                                      const std::vector<std::uint64_t>& values) {
-    beforeWrite(impl_->path);
+    beforeCollectiveWrite(impl_->path, impl_->comm);
     h5::writeAttribute(impl_->file.get(), impl_->ctx, name, H5T_STD_U64LE, H5T_NATIVE_UINT64,
                        {values.size()}, values.data());
 }

@@ -8,6 +8,15 @@
 // layout of tools; writeComponentMajor keeps the memory order (n, nz, ny, nx), e.g. for LBM
 // populations. Every dataset is chunked and filtered (shuffle, deflate, Fletcher32) so that a
 // damaged byte is an InputError on reading, never data.
+//
+// One writer for one rank and for many: on the ranks of a slab-decomposed run (a parallel
+// communicator) the file is written collectively with the MPI-IO driver of parallel HDF5, every
+// rank passing its slab Field and writing its hyperslab of the same global datasets (parallel
+// HDF5 1.10 applies filters only in collective transfers, so every write is collective); the
+// file is the same in content. With Communicator::serial() no MPI call is made. Reading needs
+// no communicator: FieldFileReader::read into a slab Field (a Field on
+// SlabDecomposition::localGrid()) reads just that slab, so a file written by any number of
+// ranks is read back on any other number.
 #include <concepts>
 #include <cstdint>
 #include <filesystem>
@@ -18,21 +27,26 @@
 #include "core/Field.hpp"
 #include "core/Grid.hpp"
 #include "io/FileMeta.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace fieldkit::io {
 
 class FieldFileWriter {
 public:
-    // Creates (truncates) `path` and writes the file attributes. The file is written in place:
-    // put it under a TimeDirectoryWriter's path() to get an all-or-nothing time directory.
-    // Serial for now: the grid's local box must be the whole grid (std::logic_error otherwise).
-    // Failures throw RunError naming the file (and dataset), as do all writes below.
-    FieldFileWriter(const std::filesystem::path& path, const Grid& grid, const FileMeta& meta);
+    // Creates (truncates) `path` and writes the file attributes; collective when comm is
+    // parallel, as is every call below (attributes with the same value on every rank). The
+    // file is written in place: put it under a TimeDirectoryWriter's path() to get an
+    // all-or-nothing time directory. `grid` is this rank's grid (serially the whole grid; on
+    // ranks its local box the rank's slab of whole z-planes). Failures throw RunError naming the
+    // file (and dataset), as do all writes below.
+    FieldFileWriter(const std::filesystem::path& path, const Grid& grid, const FileMeta& meta,
+                    const parallel::Communicator& comm = parallel::Communicator::serial());
     ~FieldFileWriter(); // closes if close() was not called, ignoring errors
     FieldFileWriter(FieldFileWriter&&) noexcept;
     FieldFileWriter& operator=(FieldFileWriter&&) noexcept;
 
-    // The field's interior cells (ghosts are not written). Its grid must be the file's.
+    // The field's interior cells (ghosts are not written): the whole grid's, or this rank's
+    // slab. Its grid must be the file's.
     void write(const std::string& name, const Field<double>& field);
     void write(const std::string& name, const Field<float>& field);
     void write(const std::string& name, const Field<std::uint8_t>& field); // e.g. a solid mask

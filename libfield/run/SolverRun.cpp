@@ -6,7 +6,6 @@
 #include <time.h>
 
 #include "io/Csv.hpp"
-#include "io/ParallelTimeDirectory.hpp"
 #include "io/TimeDirectoryWriter.hpp"
 #include "io/TimeName.hpp"
 #include "output/XdmfIndex.hpp"
@@ -106,17 +105,10 @@ void SolverRun::writeTimeFiles(const FileWriter& writeFiles) {
         log_->info("Time " + name + ": its name at timePrecision would be " + rounded +
                    ", that of the time " + io::timeName(namedTimes_.at(rounded), 17) +
                    " (more digits, OpenFOAM's rule)");
-    if (!comm_.isParallel()) {
-        io::TimeDirectoryWriter writer(case_->dir(), name);
-        writeFiles(writer.path(), metaNow());
-        writer.commit();
-        writeXdmfIndex(case_->dir(), case_->grid());
-    } else {
-        io::ParallelTimeDirectory dir(case_->dir(), name, comm_);
-        writeFiles(dir.path(), metaNow());
-        dir.commit();
-        parallel::onRootThenShare(comm_, [&] { writeXdmfIndex(case_->dir(), case_->grid()); });
-    }
+    io::TimeDirectoryWriter dir(case_->dir(), name, comm_);
+    writeFiles(dir.path(), metaNow());
+    dir.commit();
+    parallel::onRootThenShare(comm_, [&] { writeXdmfIndex(case_->dir(), case_->grid()); });
     namedTimes_[name] = t;
     lastName_ = name;
 }

@@ -7,9 +7,9 @@
 //
 // On the ranks of a parallel run (a Communicator from parallel::MpiSession) every rank makes the
 // SolverRun: rank 0 alone clears temporaries, cuts the CSVs, prints the log and progress and
-// writes the XDMF index; a time directory is a ParallelTimeDirectory that all ranks write into
-// and rank 0 commits; the stop flag is or-ed over the ranks once per step. With the serial
-// stand-in (the default) nothing differs from a run without MPI.
+// writes the XDMF index; every rank writes its part of a time directory (a TimeDirectoryWriter
+// on the ranks' communicator) and rank 0 commits it; the stop flag is or-ed over the ranks once
+// per step. With the serial stand-in (the default) nothing differs from a run without MPI.
 #include <cstdint>
 #include <filesystem>
 #include <functional>

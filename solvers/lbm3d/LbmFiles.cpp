@@ -8,7 +8,6 @@
 
 #include "core/Loop.hpp"
 #include "io/FieldFile.hpp"
-#include "io/ParallelFieldFile.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -182,7 +181,7 @@ void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, 
     Field<double> stress;
     if (s.writeStress) stress = Field<double>(g, 6, 0, "stress");
     physicalFields(lbm, s.units, rho, U, s.writeStress ? &stress : nullptr);
-    io::ParallelFieldFileWriter out(dir / "fields.h5", g, meta, comm);
+    io::FieldFileWriter out(dir / "fields.h5", g, meta, comm);
     out.writeAttribute("lattice", latticeName(s));
     out.writeAttribute("precision", precisionName(s));
     out.writeAttribute("fHolds", lbm.storesDeviations() ? fHoldsDeviations : std::string("f_q"));

@@ -2,8 +2,6 @@
 
 #include "core/Error.hpp"
 #include "io/FieldFile.hpp"
-#include "io/ParallelFieldFile.hpp"
-#include "io/ParallelParticleFile.hpp"
 #include "io/ParticleFile.hpp"
 #include "parallel/Halo.hpp"
 #include "particles/Interpolation.hpp"
@@ -53,8 +51,7 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
     const auto particlesPath = start.path / "particles.h5";
     if (std::filesystem::exists(particlesPath)) {
         io::FileMeta meta;
-        s.particles = comm.isParallel() ? io::readParticlesOfSlab(particlesPath, g, slabs, meta)
-                                        : io::readParticles(particlesPath, g);
+        s.particles = io::readParticles(particlesPath, g, slabs, meta);
         for (int a = 0; a < 3; ++a)
             checkFinite(s.particles.v[std::size_t(a)].data(),
                         std::int64_t(s.particles.v[std::size_t(a)].size()), particlesPath, "v",
@@ -72,11 +69,11 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
 
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Case& c,
                     const State& s, const parallel::Communicator& comm) {
-    io::ParallelFieldFileWriter fields(dir / "fields.h5", s.gridVelocity.grid(), meta, comm);
+    io::FieldFileWriter fields(dir / "fields.h5", s.gridVelocity.grid(), meta, comm);
     fields.write("U", s.gridVelocity);
     fields.write("p", s.pressure);
     fields.close();
-    io::writeParticlesCollective(dir / "particles.h5", c.grid(), meta, s.particles, comm);
+    io::writeParticles(dir / "particles.h5", c.grid(), meta, s.particles, comm);
 }
 
 } // namespace fieldkit::pic3d

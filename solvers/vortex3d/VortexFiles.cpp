@@ -4,8 +4,6 @@
 
 #include "core/Error.hpp"
 #include "io/FieldFile.hpp"
-#include "io/ParallelFieldFile.hpp"
-#include "io/ParallelParticleFile.hpp"
 #include "io/ParticleFile.hpp"
 
 namespace fieldkit::vortex3d {
@@ -79,9 +77,9 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
         if (std::filesystem::exists(particlesPath)) {
             // On slabs: the particles of this rank's slab, from a file of any rank count.
             io::FileMeta particlesMeta;
-            ParticleSet p = comm ? io::readParticlesOfSlab(particlesPath, c.grid(),
-                                                           *spectral.slabs(), particlesMeta)
-                                 : io::readParticles(particlesPath, g);
+            ParticleSet p =
+                comm ? io::readParticles(particlesPath, c.grid(), *spectral.slabs(), particlesMeta)
+                     : io::readParticles(particlesPath, g);
             if (p.hasCirculation()) {
                 bool bad = false;
                 for (int a = 0; a < 3 && !bad; ++a)
@@ -129,7 +127,7 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Case& c,
                     const Settings& settings, const SolverState& s,
                     const parallel::Communicator& comm) {
-    io::ParallelFieldFileWriter fields(dir / "fields.h5", s.U().grid(), meta, comm);
+    io::FieldFileWriter fields(dir / "fields.h5", s.U().grid(), meta, comm);
     fields.write("U", s.U());
     fields.write("omega", s.omega());
     fields.writeAttribute("method",
@@ -145,8 +143,7 @@ void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, 
         fields.writeAttribute("timeSinceRemesh", s.vic->timeSinceRemesh);
     }
     fields.close();
-    if (s.vic)
-        io::writeParticlesCollective(dir / "particles.h5", c.grid(), meta, s.vic->particles, comm);
+    if (s.vic) io::writeParticles(dir / "particles.h5", c.grid(), meta, s.vic->particles, comm);
 }
 
 } // namespace fieldkit::vortex3d

@@ -27,7 +27,9 @@ add_library(fuzz_readers STATIC
   ${libfield}/io/Hdf5.cpp
   ${libfield}/io/Hdf5Attributes.cpp
   ${libfield}/io/Hdf5Inspect.cpp
-  ${libfield}/io/WriteFault.cpp)
+  ${libfield}/io/ParallelHdf5.cpp
+  ${libfield}/io/WriteFault.cpp
+  ${libfield}/parallel/Communicator.cpp)
 target_include_directories(fuzz_readers PUBLIC ${libfield})
 target_link_libraries(fuzz_readers PUBLIC OpenMP::OpenMP_CXX MPI::MPI_CXX Eigen3::Eigen
                                           Boost::program_options HDF5::HDF5)

@@ -11,11 +11,9 @@
 #include "core/Error.hpp"
 #include "core/Field.hpp"
 #include "io/FieldFile.hpp"
-#include "io/ParallelFieldFile.hpp"
-#include "io/ParallelParticleFile.hpp"
-#include "io/ParallelTimeDirectory.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/TimeDirectories.hpp"
+#include "io/TimeDirectoryWriter.hpp"
 #include "parallel/MpiSession.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "spectral/FftwMpi.hpp"
@@ -26,8 +24,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // One dataset from the slab reader to the collective writer, in its stored layout.
-void copyDataset(const io::FieldFileReader& in, io::ParallelFieldFileWriter& out,
-                 const std::string& name, const Grid& slab) {
+void copyDataset(const io::FieldFileReader& in, io::FieldFileWriter& out, const std::string& name,
+                 const Grid& slab) {
     const io::DatasetInfo info = in.info(name);
     const Index3 n = slab.cells();
     const bool zyx = info.dims.size() >= 3 && info.dims[0] == std::uint64_t(n[2]) &&
@@ -94,11 +92,11 @@ int main(int argc, char** argv) {
         }
         comm.barrier();
         for (const io::TimeEntry& time : io::listTimes(src)) {
-            io::ParallelTimeDirectory out(dst, time.value, 6, comm);
+            io::TimeDirectoryWriter out(dst, time.value, 6, comm);
             const io::FieldFileReader reader(time.path / "fields.h5", grid);
             {
-                io::ParallelFieldFileWriter writer(out.path() / "fields.h5", slabs.localGrid(),
-                                                   reader.meta(), comm);
+                io::FieldFileWriter writer(out.path() / "fields.h5", slabs.localGrid(),
+                                           reader.meta(), comm);
                 for (const std::string& name : reader.datasets())
                     copyDataset(reader, writer, name, slabs.localGrid());
                 writer.close();
@@ -106,8 +104,7 @@ int main(int argc, char** argv) {
             if (fs::exists(time.path / "particles.h5")) {
                 io::FileMeta meta;
                 const ParticleSet all = io::readParticles(time.path / "particles.h5", grid, meta);
-                io::writeParticlesCollective(out.path() / "particles.h5", grid, meta,
-                                             share(all, comm), comm);
+                io::writeParticles(out.path() / "particles.h5", grid, meta, share(all, comm), comm);
             }
             out.commit();
             if (out.name() != time.name)

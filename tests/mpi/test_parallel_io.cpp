@@ -9,11 +9,9 @@
 #include "core/Field.hpp"
 #include "io/FieldFile.hpp"
 #include "io/Hdf5Inspect.hpp"
-#include "io/ParallelFieldFile.hpp"
-#include "io/ParallelParticleFile.hpp"
-#include "io/ParallelTimeDirectory.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/TimeDirectories.hpp"
+#include "io/TimeDirectoryWriter.hpp"
 #include "parallel/SlabDecomposition.hpp"
 
 using namespace fieldkit;
@@ -62,7 +60,7 @@ void expectInteriorBitsEqual(const Field<T>& a, const Field<T>& b, const std::st
 }
 
 // Every kind of dataset the serial writer has, from this grid (whole or a slab).
-void writeAll(io::ParallelFieldFileWriter& w, const Grid& g) {
+void writeAll(io::FieldFileWriter& w, const Grid& g) {
     w.write("p", tagged<double>(g, 1, 1));
     w.write("U", tagged<double>(g, 3, 2));
     w.write("rhoFloat", tagged<float>(g, 1, 0));
@@ -78,7 +76,7 @@ void writeAll(io::ParallelFieldFileWriter& w, const Grid& g) {
 std::filesystem::path writeSerialReference(const std::filesystem::path& dir, const Grid& g) {
     const auto path = dir / "serial.h5";
     if (world().isRoot()) {
-        io::ParallelFieldFileWriter w(path, g, meta, parallel::Communicator::serial());
+        io::FieldFileWriter w(path, g, meta, parallel::Communicator::serial());
         writeAll(w, g);
     }
     world().barrier();
@@ -94,7 +92,7 @@ void expectCollectiveFileIsSerialFile(const Grid& grid, const std::string& label
     const parallel::SlabDecomposition slabs(grid, world());
     const auto path = dir / "parallel.h5";
     {
-        io::ParallelFieldFileWriter w(path, slabs.localGrid(), meta, world());
+        io::FieldFileWriter w(path, slabs.localGrid(), meta, world());
         writeAll(w, slabs.localGrid());
     }
     // Every rank reads the whole file serially, as the utilities do.
@@ -134,14 +132,14 @@ void expectCollectiveFileIsSerialFile(const Grid& grid, const std::string& label
     world().barrier();
 }
 
-TEST(ParallelFieldFile, CollectiveWriteReadsBackBitIdenticalToSerialWriter) {
+TEST(FieldFileOnRanks, CollectiveWriteReadsBackBitIdenticalToSerialWriter) {
     expectCollectiveFileIsSerialFile(smallGrid, "one_chunk");
     // 16 planes of 64 x 64 doubles per 512 KiB chunk: slabs of 20 or 14 planes share chunks.
     expectCollectiveFileIsSerialFile(Grid({64, 64, 40}, Vec3::Zero(), Vec3::Ones()),
                                      "shared_chunks");
 }
 
-TEST(ParallelFieldFile, FileWrittenOnTwoRanksReadsBackOnThisRankCount) {
+TEST(FieldFileOnRanks, FileWrittenOnTwoRanksReadsBackOnThisRankCount) {
     const auto dir = sharedScratch("restart");
     const auto path = dir / "two.h5";
     // Ranks 0 and 1 write (rank 0 alone on one rank); all ranks read their own slab.
@@ -153,7 +151,7 @@ TEST(ParallelFieldFile, FileWrittenOnTwoRanksReadsBackOnThisRankCount) {
         const auto comm = parallel::Communicator::fromHandle(sub);
         const parallel::SlabDecomposition slabs(smallGrid, comm);
         ASSERT_EQ(slabs.ranks(), writers);
-        io::ParallelFieldFileWriter w(path, slabs.localGrid(), meta, comm);
+        io::FieldFileWriter w(path, slabs.localGrid(), meta, comm);
         w.write("U", tagged<double>(slabs.localGrid(), 3, 1));
         w.writeComponentMajor("f", tagged<double>(slabs.localGrid(), 2, 0));
         w.close();
@@ -170,7 +168,7 @@ TEST(ParallelFieldFile, FileWrittenOnTwoRanksReadsBackOnThisRankCount) {
     world().barrier();
 }
 
-TEST(ParallelParticleFile, RowsAreInRankOrderAndReadBySerialReader) {
+TEST(ParticleFileOnRanks, RowsAreInRankOrderAndReadBySerialReader) {
     const auto dir = sharedScratch("particles");
     const auto path = dir / "particles.h5";
     const int r = world().rank();
@@ -191,7 +189,7 @@ TEST(ParallelParticleFile, RowsAreInRankOrderAndReadBySerialReader) {
         for (int q = 0; q < 9; ++q) mine.C[q][p] = val(p, 10 + q);
         mine.mass[p] = val(p, 30);
     }
-    io::writeParticlesCollective(path, smallGrid, meta, mine, world());
+    io::writeParticles(path, smallGrid, meta, mine, world());
     world().barrier();
     const ParticleSet all = io::readParticles(path, smallGrid);
     const auto counts = world().allGather(std::int64_t(n));
@@ -213,7 +211,7 @@ TEST(ParallelParticleFile, RowsAreInRankOrderAndReadBySerialReader) {
     world().barrier();
 }
 
-TEST(ParallelParticleFile, RestartGivesEveryParticleToTheRankOfItsSlabOnce) {
+TEST(ParticleFileOnRanks, RestartGivesEveryParticleToTheRankOfItsSlabOnce) {
     const auto dir = sharedScratch("particle_restart");
     const auto path = dir / "particles.h5";
     const double dz = smallGrid.spacing(2), z0 = smallGrid.origin()[2];
@@ -232,7 +230,7 @@ TEST(ParallelParticleFile, RestartGivesEveryParticleToTheRankOfItsSlabOnce) {
     world().barrier();
     const parallel::SlabDecomposition slabs(smallGrid, world());
     io::FileMeta read;
-    const ParticleSet mine = io::readParticlesOfSlab(path, smallGrid, slabs, read);
+    const ParticleSet mine = io::readParticles(path, smallGrid, slabs, read);
     EXPECT_EQ(read.step, meta.step);
     EXPECT_TRUE(mine.hasAffine());
     const Box slab = slabs.box(world().rank());
@@ -250,15 +248,14 @@ TEST(ParallelParticleFile, RestartGivesEveryParticleToTheRankOfItsSlabOnce) {
     world().barrier();
 }
 
-TEST(ParallelTimeDirectory, AppearsOnlyAfterEveryRankWroteAndCommitted) {
+TEST(TimeDirectoryOnRanks, AppearsOnlyAfterEveryRankWroteAndCommitted) {
     const auto dir = sharedScratch("timedir");
     const parallel::SlabDecomposition slabs(smallGrid, world());
     {
-        io::ParallelTimeDirectory time(dir, 0.5, 6, world());
+        io::TimeDirectoryWriter time(dir, 0.5, 6, world());
         EXPECT_EQ(time.name(), "0.5");
         {
-            io::ParallelFieldFileWriter w(time.path() / "fields.h5", slabs.localGrid(), meta,
-                                          world());
+            io::FieldFileWriter w(time.path() / "fields.h5", slabs.localGrid(), meta, world());
             w.write("U", tagged<double>(slabs.localGrid(), 3, 0));
             w.close();
         }
