@@ -302,12 +302,67 @@ Diagnostics particleDiagnosticsOnSlabs(const DiagnosticsInput& in,
     return d;
 }
 
+// METHODS §6 from a density field on the slabs (lbm3d): mass Σ ρ ΔV, energy Σ ½ρ|u|² / Σ ρ,
+// the vorticity from the given omega, the distributed curl, or central differences.
+Diagnostics densityDiagnosticsOnSlabs(const DiagnosticsInput& in,
+                                      const parallel::SlabDecomposition& slabs,
+                                      const parallel::Communicator& comm) {
+    const VectorField& U = *in.U;
+    const Grid& g = U.grid();
+    // Two ghost planes: the one-sided differences at a z wall reach two planes in, beyond a
+    // slab of one plane.
+    const VectorField ghosted = parallel::withGhosts(U, 2, slabs, comm);
+    VectorField curl;
+    if (!in.omega) {
+        curl = VectorField(g, 3);
+        if (in.slabSpectral)
+            in.slabSpectral->curl(U, curl);
+        else
+            centralCurl(ghosted, curl);
+    }
+    const VectorField& omega = in.omega ? *in.omega : curl;
+    const auto u = U.view();
+    const auto rho = in.rho->view();
+    const double density =
+        parallelSum(g.local(), [&](int i, int j, int k) { return rho(i, j, k); });
+    const double energy = parallelSum(g.local(), [&](int i, int j, int k) {
+        return 0.5 * rho(i, j, k) *
+               (u(i, j, k, 0) * u(i, j, k, 0) + u(i, j, k, 1) * u(i, j, k, 1) +
+                u(i, j, k, 2) * u(i, j, k, 2));
+    });
+    const double share = double(g.local().count()) / double(g.cellCount());
+    const Vec3 p = gridMomentum(U, in.rho, 0);
+    const Vec3 l = gridAngularMomentum(U, in.rho, 0);
+    double sums[10] = {density,
+                       energy,
+                       p[0],
+                       p[1],
+                       p[2],
+                       l[0],
+                       l[1],
+                       l[2],
+                       share * enstrophyOf(omega),
+                       share * helicityOf(U, omega)};
+    comm.sum(std::span<double>(sums));
+    Diagnostics d;
+    d.mass = g.cellVolume() * sums[0];
+    d.kineticEnergy = sums[1] / sums[0];
+    d.momentum = Vec3(sums[2], sums[3], sums[4]);
+    d.angularMomentum = Vec3(sums[5], sums[6], sums[7]);
+    d.enstrophy = sums[8];
+    d.helicity = sums[9];
+    d.dissipation = 2 * in.nu * d.enstrophy;
+    if (in.omega) d.maxDivergenceOmega = comm.max(maxCentralDivergence(omega));
+    d.maxDivergence = comm.max(maxCentralDivergence(ghosted));
+    return d;
+}
+
 } // namespace
 
 Diagnostics computeDiagnostics(const DiagnosticsInput& in, const parallel::SlabDecomposition& slabs,
                                const parallel::Communicator& comm) {
     if (!comm.isParallel()) return computeDiagnostics(in);
-    if (in.rho) throw std::invalid_argument("computeDiagnostics on slabs: uniform rho");
+    if (in.rho) return densityDiagnosticsOnSlabs(in, slabs, comm);
     if (in.particles) return particleDiagnosticsOnSlabs(in, slabs, comm);
     if (!in.omega) throw std::invalid_argument("computeDiagnostics on slabs: grid U and omega");
     const Grid& g = *in.grid;

@@ -56,15 +56,18 @@ struct DiagnosticsInput {
 };
 
 Diagnostics computeDiagnostics(const DiagnosticsInput& in);
-// The same on the slabs of a parallel run (collective; grid fields U and omega of the rank's
-// slab, uniform density, no particles): each rank's partial sums and maxima over its slab
-// (parallelSum, deterministic within the rank), the averages weighted by the slab's share of
-// the cells, combined by one Communicator::sum (MPI_Allreduce: reproducible for a given rank
-// count; across rank counts the summation order differs, so the values agree to round-off).
-// The central divergences read one ghost plane across the slab faces. Serially it is the first.
-// With particles (each rank's own; omega given, or the curl of U by slabSpectral): mass,
-// momenta and energy are the particles' as serially, from the ranks' partial sums (the energy
-// as Σ ½ m|v|² / Σ m of the totals); maxDivergenceOmega only when omega is given, as serially.
+// The same on the slabs of a parallel run (collective; the grid fields are the rank's slab),
+// the one entry point of every solver: serially it is the first. Each rank's partial sums and
+// maxima over its slab (parallelSum, deterministic within the rank), the averages weighted by
+// the slab's share of the cells, combined by one Communicator::sum (MPI_Allreduce: reproducible
+// for a given rank count; across rank counts the summation order differs, so the values agree
+// to round-off). The central divergences read ghost planes across the slab faces. By input:
+//  - uniform density (vortex3d; omega given): the grid's values;
+//  - a density field rho (lbm3d): mass Σ ρ ΔV, energy Σ ½ρ|u|² / Σ ρ; the vorticity from omega,
+//    else slabSpectral's curl, else central differences;
+//  - particles (each rank's own; omega given, or the curl of U by slabSpectral): mass, momenta
+//    and energy are the particles' as serially, from the ranks' partial sums (the energy as
+//    Σ ½ m|v|² / Σ m of the totals); maxDivergenceOmega only when omega is given, as serially.
 Diagnostics computeDiagnostics(const DiagnosticsInput& in, const parallel::SlabDecomposition& slabs,
                                const parallel::Communicator& comm);
 

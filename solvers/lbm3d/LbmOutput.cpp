@@ -4,7 +4,6 @@
 
 #include "LbmFiles.hpp"
 #include "core/Loop.hpp"
-#include "parallel/Halo.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -40,70 +39,21 @@ Output::Output(const Case& c, const Setup& s, bool obstacles,
                 "U^2 A) with e the drag direction (inlet velocity, else g, else x)"});
 }
 
-Diagnostics Output::slabDiagnostics() {
-    const Grid& g = slabs_->localGrid();
-    VectorField omega(g, 3);
-    // Two ghost planes: the one-sided differences at a z wall reach two planes in, beyond a
-    // slab of one plane.
-    const VectorField U = parallel::withGhosts(U_, 2, *slabs_, comm_);
-    if (slabSpectral_)
-        slabSpectral_->curl(U_, omega);
-    else
-        centralCurl(U, omega);
-    const auto u = U_.view();
-    const auto rho = rho_.view();
-    const double density =
-        parallelSum(g.local(), [&](int i, int j, int k) { return rho(i, j, k); });
-    const double energy = parallelSum(g.local(), [&](int i, int j, int k) {
-        return 0.5 * rho(i, j, k) *
-               (u(i, j, k, 0) * u(i, j, k, 0) + u(i, j, k, 1) * u(i, j, k, 1) +
-                u(i, j, k, 2) * u(i, j, k, 2));
-    });
-    const double share = double(g.local().count()) / double(g.cellCount());
-    const Vec3 p = gridMomentum(U_, &rho_, 0);
-    const Vec3 l = gridAngularMomentum(U_, &rho_, 0);
-    double sums[10] = {density,
-                       energy,
-                       p[0],
-                       p[1],
-                       p[2],
-                       l[0],
-                       l[1],
-                       l[2],
-                       share * enstrophyOf(omega),
-                       share * helicityOf(U_, omega)};
-    comm_.sum(std::span<double>(sums));
-    Diagnostics d;
-    d.mass = g.cellVolume() * sums[0];
-    d.kineticEnergy = sums[1] / sums[0];
-    d.momentum = Vec3(sums[2], sums[3], sums[4]);
-    d.angularMomentum = Vec3(sums[5], sums[6], sums[7]);
-    d.enstrophy = sums[8];
-    d.helicity = sums[9];
-    d.dissipation = 2 * case_->physics().nu * d.enstrophy;
-    d.maxDivergence = comm_.max(maxCentralDivergence(U));
-    return d;
-}
-
 void Output::continueEnergyHistory() {
     energyRate_.restoreFromCsv(case_->postProcessing() / "diagnostics.csv", comm_);
 }
 
 Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBoltzmann& lbm) {
     physicalFields(lbm, setup_->units, rho_, U_, nullptr);
-    Diagnostics d;
-    if (comm_.isParallel()) {
-        d = slabDiagnostics();
-    } else {
-        DiagnosticsInput in;
-        in.grid = &case_->grid();
-        in.U = &U_;
-        in.rho = &rho_;
-        in.rho0 = case_->physics().rho;
-        in.nu = case_->physics().nu;
-        in.spectral = spectral_.get();
-        d = computeDiagnostics(in);
-    }
+    DiagnosticsInput in;
+    in.grid = &case_->grid();
+    in.U = &U_;
+    in.rho = &rho_;
+    in.rho0 = case_->physics().rho;
+    in.nu = case_->physics().nu;
+    in.spectral = spectral_.get();
+    in.slabSpectral = slabSpectral_.get();
+    const Diagnostics d = computeDiagnostics(in, *slabs_, comm_);
     const Vec3 lattice = lbm.obstacleForce();
     double summed[3] = {lattice[0], lattice[1], lattice[2]};
     if (comm_.isParallel()) comm_.sum(std::span<double>(summed));

@@ -31,9 +31,6 @@ public:
     void flush();
 
 private:
-    // METHODS §6 over the slabs: each rank's partial sums, one Communicator::sum.
-    Diagnostics slabDiagnostics();
-
     const Case* case_;
     const Setup* setup_;
     const parallel::SlabDecomposition* slabs_;

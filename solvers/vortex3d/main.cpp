@@ -44,18 +44,24 @@ Application vortex3dApplication() {
 const std::vector<std::string> extraColumns{"dissipationFromEnergy", "centroid_x", "centroid_y",
                                             "centroid_z"};
 
-// One diagnostics row: METHODS §6 on the solver's U and omega, −dE/dt and the centroid.
-// The CSV is rank 0's (null on the other ranks).
-void sampleDiagnostics(SolverState& s, const Case& c, const parallel::SlabDecomposition& slabs,
-                       const parallel::Communicator& comm, double time, DiagnosticsCsv* csv,
-                       Diagnostics& d) {
+// METHODS §6 of the solver's U and omega (collective).
+Diagnostics diagnosticsOf(SolverState& s, const Case& c, const parallel::SlabDecomposition& slabs,
+                          const parallel::Communicator& comm) {
     DiagnosticsInput in;
     in.grid = &c.grid();
     in.U = &s.U();
     in.omega = &s.omega();
     in.rho0 = c.physics().rho;
     in.nu = c.physics().nu;
-    d = computeDiagnostics(in, slabs, comm);
+    return computeDiagnostics(in, slabs, comm);
+}
+
+// One diagnostics row: METHODS §6, −dE/dt and the centroid. The CSV is rank 0's (null on the
+// other ranks).
+void sampleDiagnostics(SolverState& s, const Case& c, const parallel::SlabDecomposition& slabs,
+                       const parallel::Communicator& comm, double time, DiagnosticsCsv* csv,
+                       Diagnostics& d) {
+    d = diagnosticsOf(s, c, slabs, comm);
     const double rate = s.energyRate.add(time, d.kineticEnergy);
     const Vec3 centre = s.centroid.update(s.omega(), comm);
     if (csv) csv->write(time, d, {rate, centre[0], centre[1], centre[2]});
@@ -135,9 +141,7 @@ int runVortex3d(const CommandLine& commandLine, const parallel::Communicator& co
     Diagnostics d;
     if (!run.restarted())
         sampleDiagnostics(s, vcase, slabs, comm, run.clock().time(), diagnostics.get(), d);
-    // The slabs' shares of the energy summed over the ranks (1 × E serially).
-    const double share = double(slabs.localGrid().local().count()) / double(grid.cellCount());
-    const double initialEnergy = comm.sum(share * gridKineticEnergy(s.U(), nullptr, rho));
+    const double initialEnergy = diagnosticsOf(s, vcase, slabs, comm).kineticEnergy;
 
     while (run.clock().running()) {
         const StepLimits limits = stepLimits(s.U(), s.gradU(), comm);
