@@ -33,3 +33,9 @@ endforeach()
 fieldkit_integration_test(mpi_parallel_run_errors mpi/parallel_run_errors.sh TIMEOUT 300
                           ARGS ${MPIEXEC_EXECUTABLE})
 set_tests_properties(mpi_parallel_run_errors PROPERTIES LABELS mpi PROCESSORS 2)
+# Exact time keeping on 2 ranks (issue 16): the restart from 150.0025, maxCo's end, distinct names.
+foreach(solver lbm3d pic3d vortex3d)
+  fieldkit_integration_test(mpi_${solver}_time_keeping_exact_restarts reliability/time_keeping.sh
+                            TIMEOUT 180 ARGS ${solver} ${MPIEXEC_EXECUTABLE} 2)
+  set_tests_properties(mpi_${solver}_time_keeping_exact_restarts PROPERTIES LABELS mpi PROCESSORS 2)
+endforeach()

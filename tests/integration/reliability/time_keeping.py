@@ -15,7 +15,11 @@ no row and skip no write.
 5. Two times that would share a name at timePrecision get more digits (OpenFOAM's rule): at
    timePrecision 3 the times 1 and 1.0025 are both "1"; the second is written as 1.002.
 
-Usage: time_keeping.py SOLVER     Environment: FIELDKIT_BIN, FIELDKIT_SCRATCH."""
+With MPIEXEC RANKS every run is `mpirun -np RANKS SOLVER -parallel` and items 2, 4 and 5 are
+checked (the time keeping is SolverRun's, the same code on every rank count; lbm3d's case then
+has 4 z-planes so that it splits).
+
+Usage: time_keeping.py SOLVER [MPIEXEC RANKS]     Environment: FIELDKIT_BIN, FIELDKIT_SCRATCH."""
 import filecmp
 import os
 import re
@@ -30,6 +34,7 @@ import h5py
 BIN = os.environ["FIELDKIT_BIN"]
 SCRATCH = os.environ["FIELDKIT_SCRATCH"]
 SOLVER = sys.argv[1]
+MPIEXEC, RANKS = (sys.argv[2], int(sys.argv[3])) if len(sys.argv) > 3 else (None, 1)
 TWO_PI = 6.283185307179586
 
 
@@ -51,7 +56,8 @@ def make_case(case, n, control, interval=1, still=False):
     write(f"{case}/system/controlDict", f"application = {SOLVER}\nfftwPlanner = estimate\n"
           "startFrom = latestTime\n" + control)
     if SOLVER == "lbm3d":
-        write(f"{case}/system/meshDict", f"cells = {n} {n} 1\nlength = 1 1 {1 / n!r}\n")
+        nz = 1 if RANKS == 1 else 4
+        write(f"{case}/system/meshDict", f"cells = {n} {n} {nz}\nlength = 1 1 {nz / n!r}\n")
         write(f"{case}/constant/physicalProperties", "nu = 0.01\n")
         write(f"{case}/system/lbm3dDict", f"collision = trt\ndiagnosticsInterval = {interval}\n")
         write(f"{case}/system/setFieldsDict", "[initial]\ntype = taylorGreen2D\nU0 = 0.01\n")
@@ -73,10 +79,17 @@ def make_case(case, n, control, interval=1, still=False):
     subprocess.run([f"{BIN}/setFields", "-case", case], check=True, stdout=subprocess.DEVNULL)
 
 
+def command(case, *args):
+    solver = [f"{BIN}/{SOLVER}", "-case", case, *args]
+    if RANKS == 1:
+        return solver
+    return [MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", str(RANKS), "-x",
+            "OMP_NUM_THREADS=1", *solver, "-parallel"]
+
+
 def run(case, *args):
     with open(f"{case}/log.{SOLVER}", "a") as log:
-        subprocess.run([f"{BIN}/{SOLVER}", "-case", case, *args], check=True, stdout=log,
-                       stderr=subprocess.STDOUT)
+        subprocess.run(command(case, *args), check=True, stdout=log, stderr=subprocess.STDOUT)
 
 
 def times(case):
@@ -210,10 +223,12 @@ def check_distinct_names():
 
 
 os.makedirs(SCRATCH, exist_ok=True)
-check_step_counts()
+if RANKS == 1:
+    check_step_counts()
 check_distinct_names()
 check_restart_from_150_0025()
-check_restart_from_sigterm()
+if RANKS == 1:
+    check_restart_from_sigterm()
 if SOLVER != "lbm3d":
     check_max_co_ends_on_end_time()
-print(f"{SOLVER}: time keeping holds")
+print(f"{SOLVER}: time keeping holds on {RANKS} rank{'s' if RANKS > 1 else ''}")
