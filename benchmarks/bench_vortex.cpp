@@ -1,5 +1,5 @@
 // vortex3d's step cost against its FFT lower bound: the transforms a step takes (counted from
-// VortexSpectral's per-call counts) times one transform's time, measured in the same process
+// Spectral's per-call counts) times one transform's time, measured in the same process
 // with Spectral::roundTripUnnormalised (3 forward + 3 inverse). Counters: transformsPerStep,
 // fftLowerBound (s per step), ratio = step time / lower bound (target <= 1.5).
 //   bench_vortex --benchmark_counters_tabular=true   (OMP_NUM_THREADS sets the threads)
@@ -75,11 +75,11 @@ void BM_VicStep(benchmark::State& state) {
     const Grid g = box(int(state.range(0)));
     Settings settings;
     settings.timeScheme = TimeScheme(state.range(1));
-    VortexSpectral sp(g, FftPlanner::measure, {});
+    Spectral sp(g, FftPlanner::measure, {});
     VectorField u(g, 3), omega(g, 3);
     GradientField grad = makeGradientField(g);
     taylorGreen(g, u);
-    sp.gradient(u, grad);
+    sp.velocityGradient(u, grad);
     vorticityFromGradient(grad, omega);
     VicState s(g);
     particlesFromVorticity(s, sp, settings, omega, 1.0, 0.0, 0.0);
@@ -88,8 +88,8 @@ void BM_VicStep(benchmark::State& state) {
     // stages after the first: one solve each; the remesh: a projection and a solve
     const int stages = butcherTableau(settings.timeScheme).stages;
     report(state,
-           (stages - 1) * VortexSpectral::transformsVelocityFromVorticity +
-               VortexSpectral::transformsProject + VortexSpectral::transformsVelocityFromVorticity,
+           (stages - 1) * Spectral::transformsVelocityFromVorticity +
+               Spectral::transformsProject + Spectral::transformsVelocityFromVorticity,
            perTransform);
 }
 
@@ -99,13 +99,13 @@ void BM_CovectorStep(benchmark::State& state) {
     settings.method = Method::covector;
     settings.timeScheme = TimeScheme(state.range(1));
     settings.interpolation = InterpolationKernel(state.range(2));
-    VortexSpectral sp(g, FftPlanner::measure, {});
+    Spectral sp(g, FftPlanner::measure, {});
     CovectorState s(g);
     taylorGreen(g, s.U);
     covectorDerived(s, sp);
     const double perTransform = transformSeconds(g);
     for (auto _ : state) covectorStep(s, sp, settings, 1e-3, 0.02);
-    report(state, VortexSpectral::transformsProject + VortexSpectral::transformsGradient,
+    report(state, Spectral::transformsProject + Spectral::transformsGradient,
            perTransform);
 }
 
@@ -125,11 +125,11 @@ PointArrays centres(const Grid& g, bool exact) {
 
 void BM_VelocityAndGradientGather(benchmark::State& state) {
     const Grid g = box(int(state.range(0)));
-    VortexSpectral sp(g, FftPlanner::estimate, {});
+    Spectral sp(g, FftPlanner::estimate, {});
     VectorField u(g, 3);
     GradientField grad = makeGradientField(g);
     taylorGreen(g, u);
-    sp.gradient(u, grad);
+    sp.velocityGradient(u, grad);
     const PointArrays x = centres(g, state.range(1) == 1);
     VelocitySamples out;
     for (auto _ : state) sampleVelocityAndGradient(u, grad, x, out);

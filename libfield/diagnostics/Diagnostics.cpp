@@ -6,7 +6,6 @@
 #include "core/Error.hpp"
 #include "core/Loop.hpp"
 #include "parallel/Halo.hpp"
-#include "spectral/DistributedSpectral.hpp"
 #include "spectral/Spectral.hpp"
 
 namespace fieldkit {
@@ -252,10 +251,10 @@ Diagnostics particleDiagnosticsOnSlabs(const DiagnosticsInput& in,
     const ParticleSet& particles = *in.particles;
     VectorField curl;
     if (!in.omega) {
-        if (!in.slabSpectral)
-            throw std::invalid_argument("computeDiagnostics on slabs: omega or slabSpectral");
+        if (!in.spectral)
+            throw std::invalid_argument("computeDiagnostics on slabs: omega or spectral");
         curl = VectorField(in.U->grid(), 3);
-        in.slabSpectral->curl(*in.U, curl);
+        in.spectral->curl(*in.U, curl);
     }
     const VectorField U = parallel::withGhosts(*in.U, 1, slabs, comm);
     const VectorField omega = parallel::withGhosts(in.omega ? *in.omega : curl, 1, slabs, comm);
@@ -315,8 +314,8 @@ Diagnostics densityDiagnosticsOnSlabs(const DiagnosticsInput& in,
     VectorField curl;
     if (!in.omega) {
         curl = VectorField(g, 3);
-        if (in.slabSpectral)
-            in.slabSpectral->curl(U, curl);
+        if (in.spectral)
+            in.spectral->curl(U, curl);
         else
             centralCurl(ghosted, curl);
     }

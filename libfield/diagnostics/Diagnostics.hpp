@@ -19,7 +19,6 @@
 namespace fieldkit {
 
 class Spectral;
-class DistributedSpectral;
 
 struct Diagnostics {
     double mass = 0;
@@ -51,8 +50,8 @@ struct DiagnosticsInput {
     double nu = 0;
     const ParticleSet* particles = nullptr; // when set: mass, momenta and energy from particles
     InertiaOf inertia;                      // with particles that carry C (APIC)
-    Spectral* spectral = nullptr;           // for the curl on a periodic grid (else made here)
-    DistributedSpectral* slabSpectral = nullptr; // on slabs: the curl when omega is not given
+    // The curl on a periodic grid when omega is not given (serially made here when null).
+    Spectral* spectral = nullptr;
 };
 
 Diagnostics computeDiagnostics(const DiagnosticsInput& in);
@@ -64,8 +63,8 @@ Diagnostics computeDiagnostics(const DiagnosticsInput& in);
 // to round-off). The central divergences read ghost planes across the slab faces. By input:
 //  - uniform density (vortex3d; omega given): the grid's values;
 //  - a density field rho (lbm3d): mass Σ ρ ΔV, energy Σ ½ρ|u|² / Σ ρ; the vorticity from omega,
-//    else slabSpectral's curl, else central differences;
-//  - particles (each rank's own; omega given, or the curl of U by slabSpectral): mass, momenta
+//    else the spectral curl, else central differences;
+//  - particles (each rank's own; omega given, or the spectral curl of U): mass, momenta
 //    and energy are the particles' as serially, from the ranks' partial sums (the energy as
 //    Σ ½ m|v|² / Σ m of the totals); maxDivergenceOmega only when omega is given, as serially.
 Diagnostics computeDiagnostics(const DiagnosticsInput& in, const parallel::SlabDecomposition& slabs,

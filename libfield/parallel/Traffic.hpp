@@ -2,7 +2,7 @@
 // The bytes this process sends to other ranks, by what they carry: the measured communication
 // volume behind the log's summary of a parallel run and docs/SCALING.md's weak-scaling model.
 // Halo and particle bytes are counted as they are sent; FFT transposes happen inside FFTW-MPI,
-// so their bytes are computed from its layout (see DistributedSpectral.cpp).
+// so their bytes are computed from its layout (see spectral/SpectralState.cpp).
 #include <array>
 #include <cstdint>
 

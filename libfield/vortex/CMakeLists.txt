@@ -1,3 +1,2 @@
 target_sources(field PRIVATE CovectorStep.cpp Pse.cpp VicStep.cpp VortexDiagnostics.cpp
-                             VortexSettings.cpp VortexSpectral.cpp VortexSpectralSlabs.cpp
-                             VortexTransfer.cpp)
+                             VortexSettings.cpp VortexTransfer.cpp)

@@ -10,8 +10,8 @@
 
 namespace fieldkit::vortex {
 
-void covectorDerived(CovectorState& s, VortexSpectral& spectral) {
-    spectral.gradient(s.U, s.gradU);
+void covectorDerived(CovectorState& s, Spectral& spectral) {
+    spectral.velocityGradient(s.U, s.gradU);
     vorticityFromGradient(s.gradU, s.omega);
 }
 
@@ -69,19 +69,20 @@ void centralGradient4(const VectorField& d, GradientField& grad) {
     });
 }
 
-void covectorStep(CovectorState& s, VortexSpectral& spectral, const Settings& settings, double nu,
+void covectorStep(CovectorState& s, Spectral& spectral, const Settings& settings, double nu,
                   double dt) {
     const Grid& g = s.U.grid();
     const Box cells = g.local(); // the whole grid, or this rank's slab
     const std::size_t np = std::size_t(cells.count());
     const NodeNumbering number(g);
-    const parallel::SlabDecomposition* slabs = spectral.slabs();
+    const parallel::SlabDecomposition* slabs =
+        spectral.communicator().isParallel() ? &spectral.slabs() : nullptr;
     const int ghosts = slabGhostPlanes(settings.interpolation);
     // The fields sampled at the back-traced points, on a slab their ghosted copies: ū at the
     // stages (one node buffer for all of them), then uⁿ at Φ.
     const VectorSampler::Where where = slabs ? VectorSampler::slab : VectorSampler::wholeGrid;
     auto ghostedOnSlab = [&](const VectorField& f) {
-        return slabs ? parallel::withGhosts(f, ghosts, *slabs, *spectral.communicator())
+        return slabs ? parallel::withGhosts(f, ghosts, *slabs, spectral.communicator())
                      : VectorField{};
     };
 
@@ -143,7 +144,7 @@ void covectorStep(CovectorState& s, VortexSpectral& spectral, const Settings& se
     // 3. ∇Φ = I + ∇d;  4. u* = (∇Φ)ᵀ uⁿ(Φ)
     GradientField gradD = makeGradientField(g);
     if (slabs)
-        centralGradient4(parallel::withGhosts(displacement, 2, *slabs, *spectral.communicator()),
+        centralGradient4(parallel::withGhosts(displacement, 2, *slabs, spectral.communicator()),
                          gradD);
     else
         centralGradient4(displacement, gradD);

@@ -14,7 +14,7 @@
 //    set to the case's mean flow; then ∇uⁿ⁺¹ and ωⁿ⁺¹ = ∇ × uⁿ⁺¹ by FFT.
 #include "core/Field.hpp"
 #include "vortex/VortexSettings.hpp"
-#include "vortex/VortexSpectral.hpp"
+#include "spectral/Spectral.hpp"
 
 namespace fieldkit::vortex {
 
@@ -31,9 +31,9 @@ struct CovectorState {
 };
 
 // gradU and omega of U.
-void covectorDerived(CovectorState& s, VortexSpectral& spectral);
+void covectorDerived(CovectorState& s, Spectral& spectral);
 
-void covectorStep(CovectorState& s, VortexSpectral& spectral, const Settings& settings, double nu,
+void covectorStep(CovectorState& s, Spectral& spectral, const Settings& settings, double nu,
                   double dt);
 
 // ∂d_i/∂x_j by fourth-order central differences on the periodic grid, component 3 i + j. On a

@@ -17,8 +17,10 @@ SpectralFilter dealiasOnly(const Settings& settings) { return {settings.dealias,
 // Every call is collective there.
 class Transfers {
 public:
-    explicit Transfers(const VortexSpectral& spectral)
-        : grid_(spectral.grid()), slabs_(spectral.slabs()), comm_(spectral.communicator()) {}
+    explicit Transfers(const Spectral& spectral)
+        : grid_(spectral.grid()),
+          slabs_(spectral.communicator().isParallel() ? &spectral.slabs() : nullptr),
+          comm_(&spectral.communicator()) {}
 
     void spread(const ParticleSet& p, VectorField& omega) const {
         if (!slabs_) return spreadVorticity(p, omega);
@@ -88,7 +90,7 @@ void combine(const PointArrays& base, const std::array<PointArrays, 4>& k,
 
 } // namespace
 
-void solveParticles(VicState& s, VortexSpectral& spectral, const Settings& settings) {
+void solveParticles(VicState& s, Spectral& spectral, const Settings& settings) {
     const Transfers transfers(spectral);
     transfers.spread(s.particles, s.spread);
     spectral.velocityFromVorticity(s.spread, dealiasOnly(settings), settings.meanVelocity, s.U,
@@ -97,7 +99,7 @@ void solveParticles(VicState& s, VortexSpectral& spectral, const Settings& setti
     transfers.sampleVelocity(s.U, s.particles.x, s.particles.v);
 }
 
-void particlesFromVorticity(VicState& s, VortexSpectral& spectral, const Settings& settings,
+void particlesFromVorticity(VicState& s, Spectral& spectral, const Settings& settings,
                             VectorField omegaGrid, double rho, double nu, double tau) {
     spectral.project(omegaGrid, {settings.dealias, nu, tau}, Vec3::Zero());
     particlesOnGrid(omegaGrid, s.U, rho, s.particles); // v_p is set again by the solve
@@ -105,7 +107,7 @@ void particlesFromVorticity(VicState& s, VortexSpectral& spectral, const Setting
     solveParticles(s, spectral, settings);
 }
 
-void vicStep(VicState& s, VortexSpectral& spectral, const Settings& settings, double nu, double rho,
+void vicStep(VicState& s, Spectral& spectral, const Settings& settings, double nu, double rho,
              double dt, bool remesh) {
     const ButcherTableau t = butcherTableau(settings.timeScheme);
     ParticleSet& p = s.particles;

@@ -19,7 +19,7 @@
 #include "core/Field.hpp"
 #include "core/ParticleSet.hpp"
 #include "vortex/VortexSettings.hpp"
-#include "vortex/VortexSpectral.hpp"
+#include "spectral/Spectral.hpp"
 
 namespace fieldkit::vortex {
 
@@ -37,15 +37,15 @@ struct VicState {
 };
 
 // U, gradU and omega from the particles: spread, then the velocity solve. Also sets v_p.
-void solveParticles(VicState& s, VortexSpectral& spectral, const Settings& settings);
+void solveParticles(VicState& s, Spectral& spectral, const Settings& settings);
 
 // Particles at the cell centres carrying the solenoidal, dealiased part of the grid vorticity
 // omegaGrid (diffused by exp(-nu k^2 tau)), then solveParticles.
-void particlesFromVorticity(VicState& s, VortexSpectral& spectral, const Settings& settings,
+void particlesFromVorticity(VicState& s, Spectral& spectral, const Settings& settings,
                             VectorField omegaGrid, double rho, double nu, double tau);
 
 // One step of size dt; remesh afterwards when `remesh`. nu: viscosity (spectral or PSE).
-void vicStep(VicState& s, VortexSpectral& spectral, const Settings& settings, double nu, double rho,
+void vicStep(VicState& s, Spectral& spectral, const Settings& settings, double nu, double rho,
              double dt, bool remesh);
 
 } // namespace fieldkit::vortex

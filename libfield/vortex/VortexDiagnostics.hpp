@@ -8,7 +8,7 @@
 #include "core/Vec3.hpp"
 #include "diagnostics/EnergyRate.hpp"
 #include "parallel/Communicator.hpp"
-#include "vortex/VortexSpectral.hpp"
+#include "spectral/Spectral.hpp"
 
 namespace fieldkit::vortex {
 

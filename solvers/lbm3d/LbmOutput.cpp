@@ -22,11 +22,8 @@ Output::Output(const Case& c, const Setup& s, bool obstacles,
     : case_(&c), setup_(&s), slabs_(&slabs), comm_(comm),
       rho_(makeScalarField(slabs.localGrid(), "rho")), U_(makeVectorField(slabs.localGrid(), "U")) {
     const FftPlanner planner = c.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate;
-    if (c.grid().fullyPeriodic() && !comm.isParallel())
-        spectral_ = std::make_unique<Spectral>(c.grid(), planner, c.fftwWisdomFile());
-    else if (c.grid().fullyPeriodic())
-        slabSpectral_ = std::make_unique<DistributedSpectral>(slabs, comm, planner,
-                                                              mpiWisdomFile(c.fftwWisdomFile()));
+    if (c.grid().fullyPeriodic())
+        spectral_ = std::make_unique<Spectral>(slabs, comm, planner, c.fftwWisdomFile());
     if (!comm.isRoot()) return;
     diagnostics_ =
         std::make_unique<DiagnosticsCsv>(c.postProcessing() / "diagnostics.csv", c.grid(), false,
@@ -52,7 +49,6 @@ Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBol
     in.rho0 = case_->physics().rho;
     in.nu = case_->physics().nu;
     in.spectral = spectral_.get();
-    in.slabSpectral = slabSpectral_.get();
     const Diagnostics d = computeDiagnostics(in, *slabs_, comm_);
     const Vec3 lattice = lbm.obstacleForce();
     double summed[3] = {lattice[0], lattice[1], lattice[2]};

@@ -11,7 +11,6 @@
 #include "output/DiagnosticsCsv.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/SlabDecomposition.hpp"
-#include "spectral/DistributedSpectral.hpp"
 #include "spectral/Spectral.hpp"
 
 namespace fieldkit::lbm3d {
@@ -35,8 +34,7 @@ private:
     const Setup* setup_;
     const parallel::SlabDecomposition* slabs_;
     parallel::Communicator comm_;
-    std::unique_ptr<Spectral> spectral_;                // curl on a fully periodic box
-    std::unique_ptr<DistributedSpectral> slabSpectral_; // the same with -parallel
+    std::unique_ptr<Spectral> spectral_; // curl on a fully periodic box
     std::unique_ptr<DiagnosticsCsv> diagnostics_;       // rank 0's
     std::unique_ptr<io::CsvWriter> forces_;             // rank 0's
     EnergyRate energyRate_; // dissipationFromEnergy, −dE/dt (METHODS §6)

@@ -48,8 +48,7 @@ void transferToGrid(State& s, const Settings& settings, const parallel::SlabDeco
               s.gridVelocityOld.data());
 }
 
-void applyForces(State& s, const PhysicalProperties& physics, const PicSpectral& spectral,
-                 double dt) {
+void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt) {
     if (physics.g.squaredNorm() > 0) {
         auto v = s.gridVelocity.view();
         const auto m = s.gridMass.view();
@@ -59,33 +58,16 @@ void applyForces(State& s, const PhysicalProperties& physics, const PicSpectral&
                 for (int c = 0; c < 3; ++c) v(i, j, k, c) += dv[c];
         });
     }
-    if (physics.nu > 0) {
-        if (spectral.slabs)
-            spectral.slabs->diffuse(s.gridVelocity, physics.nu, dt);
-        else
-            spectral.serial->diffuse(s.gridVelocity, physics.nu, dt);
-    }
+    if (physics.nu > 0) spectral->diffuse(s.gridVelocity, physics.nu, dt);
 }
 
-void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt) {
-    applyForces(s, physics, PicSpectral{spectral, nullptr}, dt);
-}
-
-void projectVelocity(State& s, const Settings& settings, const PicSpectral& spectral, double rho,
+void projectVelocity(State& s, const Settings& settings, Spectral* spectral, double rho,
                      double dt) {
     if (settings.projection == Projection::none) return;
     const Derivative d = settings.projection == Projection::spectral
                              ? Derivative::spectral
                              : Derivative::centralDifference;
-    if (spectral.slabs)
-        spectral.slabs->project(s.gridVelocity, s.pressure, rho, dt, d);
-    else
-        spectral.serial->project(s.gridVelocity, s.pressure, rho, dt, d);
-}
-
-void projectVelocity(State& s, const Settings& settings, Spectral* spectral, double rho,
-                     double dt) {
-    projectVelocity(s, settings, PicSpectral{spectral, nullptr}, rho, dt);
+    spectral->project(s.gridVelocity, s.pressure, rho, dt, d);
 }
 
 void transferToParticles(State& s, const Settings& settings) {

@@ -9,7 +9,6 @@
 #include "case/Case.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/SlabDecomposition.hpp"
-#include "spectral/DistributedSpectral.hpp"
 #include "spectral/Spectral.hpp"
 
 namespace fieldkit::pic3d {
@@ -23,12 +22,6 @@ constexpr int transferGhostPlanes = 3;
 // of it) before the 3 planes of a transfer: 5.
 constexpr int advectionGhostPlanes = 5;
 
-// The spectral operators of a run: the serial Spectral, or DistributedSpectral on slabs.
-struct PicSpectral {
-    Spectral* serial = nullptr;
-    DistributedSpectral* slabs = nullptr;
-};
-
 // 1. x_p += dt v_p (euler) or through the grid velocity (rk2, rk3); wrapped into the box.
 void advectParticles(State& s, const Settings& settings, double dt);
 // 1. on slabs: the same, then each particle migrates to the rank owning its cell. rk2 and rk3
@@ -41,13 +34,10 @@ void transferToGrid(State& s, const Settings& settings);
 //    cells they image (parallel::addGhostsToOwners), then v_i = (mv)_i / m_i.
 void transferToGrid(State& s, const Settings& settings, const parallel::SlabDecomposition& slabs,
                     const parallel::Communicator& comm);
-// 3. v_i += g dt where m_i > 0, and the exact viscous factor exp(-nu k^2 dt).
-void applyForces(State& s, const PhysicalProperties& physics, const PicSpectral& spectral,
-                 double dt);
+// 3. v_i += g dt where m_i > 0, and the exact viscous factor exp(-nu k^2 dt) (spectral may be
+//    null when nu = 0: a box with walls).
 void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt);
-// 4. v_i <- P v_i, and the pressure p.
-void projectVelocity(State& s, const Settings& settings, const PicSpectral& spectral, double rho,
-                     double dt);
+// 4. v_i <- P v_i, and the pressure p (spectral may be null with projection = none).
 void projectVelocity(State& s, const Settings& settings, Spectral* spectral, double rho, double dt);
 // 5. v_p (and C_p) from the grid.
 void transferToParticles(State& s, const Settings& settings);

@@ -20,7 +20,6 @@
 #include "particles/Kernels.hpp"
 #include "run/Main.hpp"
 #include "run/SolverRun.hpp"
-#include "spectral/DistributedSpectral.hpp"
 #include "spectral/FftwMpi.hpp"
 #include "spectral/Spectral.hpp"
 
@@ -42,7 +41,7 @@ Application pic3dApplication() {
 
 // METHODS §6 from the particles (the ranks' partial sums combined under -parallel).
 Diagnostics diagnosticsOf(const State& s, const Case& c, const Settings& settings,
-                          const PicSpectral& spectral, const parallel::SlabDecomposition& slabs,
+                          Spectral* spectral, const parallel::SlabDecomposition& slabs,
                           const parallel::Communicator& comm) {
     DiagnosticsInput in;
     in.grid = &c.grid();
@@ -50,8 +49,7 @@ Diagnostics diagnosticsOf(const State& s, const Case& c, const Settings& setting
     in.rho0 = c.physics().rho;
     in.nu = c.physics().nu;
     in.particles = &s.particles;
-    in.spectral = spectral.serial;
-    in.slabSpectral = spectral.slabs;
+    in.spectral = spectral;
     const KernelType kernel = settings.kernel;
     const Grid& g = c.grid();
     if (settings.transfer == TransferScheme::apic)
@@ -99,18 +97,13 @@ int runPic3d(const CommandLine& commandLine, const parallel::Communicator& comm)
     SolverRun run(pcase, "pic3d", log, comm);
 
     const FftPlanner planner = pcase.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate;
-    std::unique_ptr<Spectral> serialSpectral;
-    std::unique_ptr<DistributedSpectral> slabSpectral;
-    if (comm.isParallel())
-        slabSpectral = std::make_unique<DistributedSpectral>(slabs, comm, planner,
-                                                             mpiWisdomFile(pcase.fftwWisdomFile()));
-    else if (grid.fullyPeriodic())
-        serialSpectral = std::make_unique<Spectral>(grid, planner, pcase.fftwWisdomFile());
+    std::unique_ptr<Spectral> spectral;
+    if (grid.fullyPeriodic())
+        spectral = std::make_unique<Spectral>(slabs, comm, planner, pcase.fftwWisdomFile());
     else if (physics.nu > 0)
         throw InputError(
             (pcase.dir() / "constant/physicalProperties").string() +
             ": key 'nu': expected 0 on a box with walls (viscosity is the spectral factor)");
-    const PicSpectral spectral{serialSpectral.get(), slabSpectral.get()};
 
     State s(slabs.localGrid(), comm.isParallel() ? transferGhostPlanes : 0);
     const Start start = readStartTime(pcase, settings, run.start(), s, slabs, comm);
@@ -144,7 +137,7 @@ int runPic3d(const CommandLine& commandLine, const parallel::Communicator& comm)
         const double rate = energyRate.add(run.clock().time(), row.kineticEnergy);
         if (diagnostics) diagnostics->write(run.clock().time(), row, {rate});
     };
-    Diagnostics d = diagnosticsOf(s, pcase, settings, spectral, slabs, comm);
+    Diagnostics d = diagnosticsOf(s, pcase, settings, spectral.get(), slabs, comm);
     const double initialEnergy = d.kineticEnergy;
     if (!run.restarted()) writeRow(d);
 
@@ -160,8 +153,8 @@ int runPic3d(const CommandLine& commandLine, const parallel::Communicator& comm)
                     std::to_string(courant));
         advectParticles(s, settings, dt, slabs, comm);           // 1
         transferToGrid(s, settings, slabs, comm);                // 2
-        applyForces(s, physics, spectral, dt);                   // 3
-        projectVelocity(s, settings, spectral, physics.rho, dt); // 4
+        applyForces(s, physics, spectral.get(), dt);                   // 3
+        projectVelocity(s, settings, spectral.get(), physics.rho, dt); // 4
         transferToParticles(s, settings, slabs, comm);           // 5
 
         // Read the stop flag once (on every rank alike): a signal arriving later in the step is
@@ -170,7 +163,7 @@ int runPic3d(const CommandLine& commandLine, const parallel::Communicator& comm)
         const bool writeNow = run.clock().advance(dt) || stopping;
         const bool sample = writeNow || run.clock().step() % settings.diagnosticsInterval == 0;
         if (sample) {
-            d = diagnosticsOf(s, pcase, settings, spectral, slabs, comm);
+            d = diagnosticsOf(s, pcase, settings, spectral.get(), slabs, comm);
             checkHealthy(d, initialEnergy, run, courant);
             writeRow(d);
         }

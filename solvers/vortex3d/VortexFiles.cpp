@@ -26,10 +26,10 @@ void checkFinite(const Field<double>& f, const std::filesystem::path& file, cons
 }
 
 // ω = ∇ × P U, for a start from a velocity alone.
-VectorField vorticityOfVelocity(VectorField U, VortexSpectral& spectral, const Settings& settings) {
+VectorField vorticityOfVelocity(VectorField U, Spectral& spectral, const Settings& settings) {
     spectral.project(U, {settings.dealias, 0, 0}, settings.meanVelocity);
     GradientField grad = makeGradientField(U.grid());
-    spectral.gradient(U, grad);
+    spectral.velocityGradient(U, grad);
     VectorField omega(U.grid(), 3, 0, "omega");
     vorticityFromGradient(grad, omega);
     return omega;
@@ -38,9 +38,10 @@ VectorField vorticityOfVelocity(VectorField U, VortexSpectral& spectral, const S
 } // namespace
 
 Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry& start,
-                    VortexSpectral& spectral, SolverState& s) {
+                    Spectral& spectral, SolverState& s) {
     const Grid& g = spectral.grid(); // the whole grid, or this rank's slab
-    const parallel::Communicator* comm = spectral.communicator();
+    const parallel::Communicator* comm =
+        spectral.communicator().isParallel() ? &spectral.communicator() : nullptr;
     const auto fieldsPath = start.path / "fields.h5";
     if (!std::filesystem::exists(fieldsPath))
         throw InputError(fieldsPath.string() +
@@ -78,7 +79,7 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
             // On slabs: the particles of this rank's slab, from a file of any rank count.
             io::FileMeta particlesMeta;
             ParticleSet p =
-                comm ? io::readParticles(particlesPath, c.grid(), *spectral.slabs(), particlesMeta)
+                comm ? io::readParticles(particlesPath, c.grid(), spectral.slabs(), particlesMeta)
                      : io::readParticles(particlesPath, g);
             if (p.hasCirculation()) {
                 bool bad = false;

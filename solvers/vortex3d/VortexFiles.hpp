@@ -12,6 +12,7 @@
 #include "io/FileMeta.hpp"
 #include "io/TimeDirectories.hpp"
 #include "parallel/Communicator.hpp"
+#include "spectral/Spectral.hpp"
 #include "vortex/CovectorStep.hpp"
 #include "vortex/VicStep.hpp"
 #include "vortex/VortexDiagnostics.hpp"
@@ -33,11 +34,11 @@ struct SolverState {
 
     const VectorField& U() const { return vic ? vic->U : covector->U; }
     const VectorField& omega() const { return vic ? vic->omega : covector->omega; }
-    const vortex::GradientField& gradU() const { return vic ? vic->gradU : covector->gradU; }
+    const GradientField& gradU() const { return vic ? vic->gradU : covector->gradU; }
 };
 
 Start readStartTime(const Case& c, const vortex::Settings& settings, const io::TimeEntry& start,
-                    vortex::VortexSpectral& spectral, SolverState& s);
+                    Spectral& spectral, SolverState& s);
 
 // Collective: fields.h5 written by every rank of comm (the serial writer with the stand-in).
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Case& c,

@@ -20,7 +20,7 @@
 #include "parallel/SlabDecomposition.hpp"
 #include "run/Main.hpp"
 #include "run/SolverRun.hpp"
-#include "spectral/DistributedSpectral.hpp"
+#include "spectral/Spectral.hpp"
 #include "spectral/FftwMpi.hpp"
 #include "vortex/VortexTransfer.hpp"
 
@@ -106,9 +106,9 @@ int runVortex3d(const CommandLine& commandLine, const parallel::Communicator& co
     log.header("vortex3d", commandLine.invocation, vcase.dir().string(), comm.size(),
                omp_get_max_threads());
     SolverRun run(vcase, "vortex3d", log, comm);
-    VortexSpectral spectral(
-        slabs, comm, vcase.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate,
-        comm.isParallel() ? mpiWisdomFile(vcase.fftwWisdomFile()) : vcase.fftwWisdomFile());
+    Spectral spectral(slabs, comm,
+                      vcase.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate,
+                      vcase.fftwWisdomFile());
 
     SolverState s;
     const Start start = readStartTime(vcase, settings, run.start(), spectral, s);

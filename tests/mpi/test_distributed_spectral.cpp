@@ -1,4 +1,4 @@
-// FFTW-MPI operators on slabs against the serial Spectral on the whole grid.
+// Spectral on slabs (FFTW-MPI with -parallel) against Spectral on the whole grid of one rank.
 //
 // Tolerance: both compute the same exact expression with different FFT factorisations, whose
 // round-off grows like ε log2 N (N = cells) relative to the field's magnitude; the bound used
@@ -13,7 +13,6 @@
 #include "MpiTest.hpp"
 #include "core/Error.hpp"
 #include "core/Field.hpp"
-#include "spectral/DistributedSpectral.hpp"
 #include "spectral/Spectral.hpp"
 
 using namespace fieldkit;
@@ -70,7 +69,7 @@ struct Case {
     Grid grid;
     parallel::SlabDecomposition slabs;
     Spectral serial;
-    DistributedSpectral distributed;
+    Spectral distributed;
     explicit Case(const Grid& g, FftPlanner planner = FftPlanner::estimate)
         : grid(g), slabs(g, world()), serial(g, planner), distributed(slabs, world(), planner) {}
     Field<double> whole(int components) const { return Field<double>(grid, components, 0); }
@@ -87,7 +86,7 @@ std::vector<Grid> grids() {
 
 } // namespace
 
-TEST(DistributedSpectral, ProjectionEqualsSerialToRoundOff) {
+TEST(SpectralOnSlabs, ProjectionEqualsSerialToRoundOff) {
     for (const Grid& g : grids())
         for (Derivative d : {Derivative::spectral, Derivative::centralDifference}) {
             Case cs(g);
@@ -104,7 +103,7 @@ TEST(DistributedSpectral, ProjectionEqualsSerialToRoundOff) {
 }
 
 // FFTW_MEASURE (the solvers' default) may pick other factorisations on each side.
-TEST(DistributedSpectral, ProjectionWithMeasuredPlansEqualsSerialToRoundOff) {
+TEST(SpectralOnSlabs, ProjectionWithMeasuredPlansEqualsSerialToRoundOff) {
     const Grid g({32, 24, 30}, Vec3::Zero(), Vec3(1.0, 1.0, 1.0));
     Case cs(g, FftPlanner::measure);
     auto u = cs.whole(3);
@@ -116,7 +115,7 @@ TEST(DistributedSpectral, ProjectionWithMeasuredPlansEqualsSerialToRoundOff) {
     expectRoundOffEqual(us, u, g, "project (measured plans, 32x24x30)");
 }
 
-TEST(DistributedSpectral, PoissonSolveEqualsSerialToRoundOff) {
+TEST(SpectralOnSlabs, PoissonSolveEqualsSerialToRoundOff) {
     for (const Grid& g : grids()) {
         Case cs(g);
         auto rhs = cs.whole(1), phi = cs.whole(1);
@@ -129,7 +128,7 @@ TEST(DistributedSpectral, PoissonSolveEqualsSerialToRoundOff) {
     }
 }
 
-TEST(DistributedSpectral, CurlAndVelocityFromVorticityEqualSerialToRoundOff) {
+TEST(SpectralOnSlabs, CurlAndVelocityFromVorticityEqualSerialToRoundOff) {
     for (const Grid& g : grids()) {
         Case cs(g);
         auto u = cs.whole(3), omega = cs.whole(3);
@@ -148,7 +147,7 @@ TEST(DistributedSpectral, CurlAndVelocityFromVorticityEqualSerialToRoundOff) {
     }
 }
 
-TEST(DistributedSpectral, PressureGradientDivergenceAndDiffusionEqualSerialToRoundOff) {
+TEST(SpectralOnSlabs, PressureGradientDivergenceAndDiffusionEqualSerialToRoundOff) {
     for (const Grid& g : grids())
         for (Derivative d : {Derivative::spectral, Derivative::centralDifference}) {
             const std::string name =
@@ -177,7 +176,7 @@ TEST(DistributedSpectral, PressureGradientDivergenceAndDiffusionEqualSerialToRou
         }
 }
 
-TEST(DistributedSpectral, InverseOfForwardIsNTimesTheField) {
+TEST(SpectralOnSlabs, InverseOfForwardIsNTimesTheField) {
     if (!world().isParallel()) GTEST_SKIP();
     const Grid g = grids()[0];
     Case cs(g);
@@ -194,27 +193,30 @@ TEST(DistributedSpectral, InverseOfForwardIsNTimesTheField) {
     expectRoundOffEqual(result, scaled, g, "inverse(forward(f)) vs N f");
 }
 
-TEST(DistributedSpectral, WisdomFromRankZeroIsWrittenAndBadWisdomFailsEveryRank) {
+TEST(SpectralOnSlabs, WisdomFromRankZeroIsWrittenAndBadWisdomFailsEveryRank) {
     const auto dir = sharedScratch("wisdom");
     const Grid g = grids()[1];
     const parallel::SlabDecomposition slabs(g, world());
+    // A parallel run keeps its wisdom beside the serial runs' file, in mpiWisdomFile(file).
     const auto file = dir / "fftw.wisdom";
-    { DistributedSpectral s(slabs, world(), FftPlanner::estimate, file); }
+    const auto written = world().isParallel() ? mpiWisdomFile(file) : file;
+    { Spectral s(slabs, world(), FftPlanner::estimate, file); }
     world().barrier();
-    EXPECT_TRUE(std::filesystem::exists(file));
-    { DistributedSpectral again(slabs, world(), FftPlanner::estimate, file); } // imports it
+    EXPECT_TRUE(std::filesystem::exists(written));
+    { Spectral again(slabs, world(), FftPlanner::estimate, file); } // imports it
     const auto bad = dir / "bad.wisdom";
-    if (world().isRoot()) std::ofstream(bad) << "not wisdom\n";
+    if (world().isRoot())
+        std::ofstream(world().isParallel() ? mpiWisdomFile(bad) : bad) << "not wisdom\n";
     world().barrier();
-    EXPECT_THROW(DistributedSpectral(slabs, world(), FftPlanner::estimate, bad), InputError);
+    EXPECT_THROW(Spectral(slabs, world(), FftPlanner::estimate, bad), InputError);
     world().barrier();
 }
 
-TEST(DistributedSpectral, SerialStandInIsTheSerialSpectralBitForBit) {
+TEST(SpectralOnSlabs, SerialStandInIsTheSerialSpectralBitForBit) {
     const Grid g = grids()[0];
     const auto serialComm = parallel::Communicator::serial();
     const parallel::SlabDecomposition whole(g, serialComm);
-    DistributedSpectral standIn(whole, serialComm, FftPlanner::estimate);
+    Spectral standIn(whole, serialComm, FftPlanner::estimate);
     Spectral serial(g, FftPlanner::estimate);
     Field<double> a(g, 3, 1), b(g, 3, 0);
     fillInterior(a, rough);

@@ -23,7 +23,6 @@
 #include "particles/Interpolation.hpp"
 #include "particles/Seeding.hpp"
 #include "particles/Transfer.hpp"
-#include "spectral/DistributedSpectral.hpp"
 #include "spectral/Spectral.hpp"
 
 using namespace fieldkit;
@@ -212,7 +211,7 @@ TEST(SlabDiagnostics, ParticleDiagnosticsOnSlabsEqualSerialToRoundOff) {
     fillVelocity(U);
     fillVelocity(Us);
     Spectral spectral(g, FftPlanner::estimate);
-    DistributedSpectral slabSpectral(slabs, comm, FftPlanner::estimate);
+    Spectral slabSpectral(slabs, comm, FftPlanner::estimate);
     const auto inertia = [&g](const Vec3& x) { return kernelInertia(KernelType::quadratic, g, x); };
     DiagnosticsInput in;
     in.grid = &g;
@@ -223,8 +222,7 @@ TEST(SlabDiagnostics, ParticleDiagnosticsOnSlabsEqualSerialToRoundOff) {
     const Diagnostics a = computeDiagnostics(in);
     in.U = &Us;
     in.particles = &own;
-    in.spectral = nullptr;
-    in.slabSpectral = &slabSpectral;
+    in.spectral = &slabSpectral;
     const Diagnostics b = computeDiagnostics(in, slabs, comm);
     // Sums of |terms|: the mass, mass × max speed (√3), × the box's half diagonal.
     const double mass = a.mass, speed = std::sqrt(3.0), arm = 0.5 * g.length().norm();

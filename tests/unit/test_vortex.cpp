@@ -77,8 +77,8 @@ TEST(VelocityFromVorticity, AbcVelocityToVorticityAndBackIsRoundOff) {
     VectorField u(g, 3), omega(g, 3), back(g, 3);
     GradientField grad = makeGradientField(g);
     abc(g, u);
-    VortexSpectral sp(g, FftPlanner::estimate, {});
-    sp.gradient(u, grad);
+    Spectral sp(g, FftPlanner::estimate, {});
+    sp.velocityGradient(u, grad);
     vorticityFromGradient(grad, omega);
     EXPECT_LT(maxDifference(omega, u), 1e-13 * maxAbs(u)); // ω = k u with k = 1
     sp.velocityFromVorticity(omega, {true, 0, 0}, Vec3::Zero(), back, grad);
@@ -90,11 +90,11 @@ TEST(VelocityFromVorticity, GradientTraceIsZeroAndMeanFlowIsAdded) {
     VectorField u(g, 3), omega(g, 3);
     GradientField grad = makeGradientField(g);
     mixedFlow(g, u);
-    VortexSpectral sp(g, FftPlanner::estimate, {});
+    Spectral sp(g, FftPlanner::estimate, {});
     sp.project(u, {false, 0, 0}, Vec3(0.5, -1, 2));
     const double mean = parallelSum(g.global(), [&](int i, int j, int k) { return u(i, j, k, 2); });
     EXPECT_NEAR(mean / double(g.cellCount()), 2.0, 1e-14);
-    sp.gradient(u, grad);
+    sp.velocityGradient(u, grad);
     const double trace = parallelMax(g.global(), [&](int i, int j, int k) {
         return std::abs(grad(i, j, k, 0) + grad(i, j, k, 4) + grad(i, j, k, 8));
     });
@@ -109,7 +109,7 @@ TEST(Dealiasing, TwoThirdsRuleRemovesExactlyTheModesAboveNOverThree) {
         keep(i, j, k, 2) = std::cos(3 * x[0]) + std::sin(3 * x[1]);
         f(i, j, k, 2) = keep(i, j, k, 2) + std::cos(4 * x[0]) * std::sin(2 * x[1]);
     });
-    VortexSpectral sp(g, FftPlanner::estimate, {});
+    Spectral sp(g, FftPlanner::estimate, {});
     sp.project(f, {true, 0, 0}, Vec3::Zero());
     EXPECT_LT(maxDifference(f, keep), 1e-14);
 }
@@ -119,8 +119,8 @@ TEST(VortexInCell, VorticityStaysSolenoidalAfterStretchingAndRemeshing) {
     VectorField u(g, 3), omega(g, 3);
     GradientField grad = makeGradientField(g);
     mixedFlow(g, u);
-    VortexSpectral sp(g, FftPlanner::estimate, {});
-    sp.gradient(u, grad);
+    Spectral sp(g, FftPlanner::estimate, {});
+    sp.velocityGradient(u, grad);
     vorticityFromGradient(grad, omega);
     Settings settings;
     settings.remeshInterval = 2;
@@ -240,7 +240,7 @@ TEST(Covector, InviscidAbcStepKeepsTheFlowToInterpolationError) {
     const Grid g = periodicBox(16);
     CovectorState s(g);
     abc(g, s.U);
-    VortexSpectral sp(g, FftPlanner::estimate, {});
+    Spectral sp(g, FftPlanner::estimate, {});
     covectorDerived(s, sp);
     const VectorField u0 = s.U;
     Settings settings;
@@ -258,9 +258,9 @@ TEST(VortexTransfer, CellCentreShortcutEqualsTheGeneralKernelPathToRoundOff) {
     const Grid g = periodicBox(8);
     VectorField u(g, 3), omega(g, 3), spreadFast(g, 3), spreadGeneral(g, 3);
     mixedFlow(g, u);
-    VortexSpectral sp(g, FftPlanner::estimate, {});
+    Spectral sp(g, FftPlanner::estimate, {});
     GradientField grad = makeGradientField(g);
-    sp.gradient(u, grad);
+    sp.velocityGradient(u, grad);
     vorticityFromGradient(grad, omega);
     ParticleSet p;
     particlesOnGrid(omega, u, 1.0, p);
