@@ -1,5 +1,6 @@
 // Particle to grid (METHODS §2 step 2): m_i and (mv)_i accumulated into one interleaved node
-// buffer, race-free by slab colouring (particles/SlabPlan.hpp), then written to the fields.
+// buffer, race-free by slab colouring (particles/SlabPlan.hpp), then written to the fields. The
+// same scatter spreads the vortex particles' circulation (spreadToGrid).
 #include "particles/Transfer.hpp"
 
 #include <cstdint>
@@ -17,28 +18,25 @@ namespace {
 
 using Node4 = NodeValues<4>;
 
-// Adds the particles of one slab to the interleaved (m, mv) node buffer. Node (a, b, c)
-// receives wz wy wx m (v + C (x_i - x_p)) with C (x_i - x_p) = Σ_e C[:, e] offset_e, so the
-// z and y parts are formed once per plane and row and the x part once per particle: the
-// innermost loop is two 4-wide multiply-adds per footprint node.
-template <class K, bool Affine, bool Window>
+// Adds the particles of one slab to the interleaved node buffer: valueOf(i) is particle i's
+// 4 lanes, (m, mv) for the momentum. Node (a, b, c) receives wz wy wx m (v + C (x_i - x_p))
+// with C (x_i - x_p) = Σ_e C[:, e] offset_e, so the z and y parts are formed once per plane
+// and row and the x part once per particle: the innermost loop is two 4-wide multiply-adds per
+// footprint node.
+template <class K, bool Affine, bool Window, class Value>
 void scatterParticles(const ParticleSet& p, const SlabPlan& plan, int slab, const StencilGrid& g,
-                      const NodeNumbering& number, Node4* acc) {
+                      const NodeNumbering& number, Node4* acc, const Value& valueOf) {
     constexpr int W = K::width;
     const double* x0 = p.x[0].data();
     const double* x1 = p.x[1].data();
     const double* x2 = p.x[2].data();
-    const double* v0 = p.v[0].data();
-    const double* v1 = p.v[1].data();
-    const double* v2 = p.v[2].data();
-    const double* mass = p.mass.data();
     for (std::size_t q = plan.begin[std::size_t(slab)]; q < plan.begin[std::size_t(slab) + 1];
          ++q) {
         const std::size_t i = plan.particle(q);
         Stencil<W> st;
         computeStencil<K, false, Window>(g, {x0[i], x1[i], x2[i]}, st);
-        const double m = mass[i];
-        const Node4 mv = {m, m * v0[i], m * v1[i], m * v2[i]};
+        const Node4 mv = valueOf(i);
+        const double m = mv[0];
         Node4 mc[3] = {}; // column e of m C_p, lane 0 (mass) zero
         if constexpr (Affine)
             for (int e = 0; e < 3; ++e)
@@ -62,14 +60,14 @@ void scatterParticles(const ParticleSet& p, const SlabPlan& plan, int slab, cons
     }
 }
 
-template <class K, bool Affine, bool Window>
+template <class K, bool Affine, bool Window, class Value>
 void scatterAll(const ParticleSet& p, const StencilGrid& g, const NodeNumbering& number,
-                Node4* acc) {
+                Node4* acc, const Value& valueOf) {
     const SlabPlan plan = planSlabs(p, g);
     for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1)
         for (int s = colour; s < plan.slabs; s += 2)
-            scatterParticles<K, Affine, Window>(p, plan, s, g, number, acc);
+            scatterParticles<K, Affine, Window>(p, plan, s, g, number, acc, valueOf);
     }
 }
 
@@ -82,17 +80,23 @@ NodeBuffer4 accumulate(const ParticleSet& p, KernelType kernel, bool withAffine,
     const StencilGrid g = held.stencilGrid(grid, outside);
     const NodeNumbering number(grid, held.nodes.lo[2]);
     NodeBuffer4 acc = makeNodeBuffer<4>(grid, held.nodes, [](int, int, int, Node4&) {});
+    const double *v0 = p.v[0].data(), *v1 = p.v[1].data(), *v2 = p.v[2].data();
+    const double* mass = p.mass.data();
+    const auto momentum = [=](std::size_t i) {
+        const double m = mass[i];
+        return Node4{m, m * v0[i], m * v1[i], m * v2[i]};
+    };
     withBSpline(kernel, [&](auto k) {
         using K = decltype(k);
         if (held.window) {
             if (withAffine)
-                scatterAll<K, true, true>(p, g, number, acc.data());
+                scatterAll<K, true, true>(p, g, number, acc.data(), momentum);
             else
-                scatterAll<K, false, true>(p, g, number, acc.data());
+                scatterAll<K, false, true>(p, g, number, acc.data(), momentum);
         } else if (withAffine) {
-            scatterAll<K, true, false>(p, g, number, acc.data());
+            scatterAll<K, true, false>(p, g, number, acc.data(), momentum);
         } else {
-            scatterAll<K, false, false>(p, g, number, acc.data());
+            scatterAll<K, false, false>(p, g, number, acc.data(), momentum);
         }
     });
     requireInsideWindow(outside, "particleToGrid");
@@ -144,6 +148,37 @@ void particleToGrid(const ParticleSet& p, KernelType kernel, bool withAffine, Sc
     writeNodes(accumulate(p, kernel, withAffine, gridVelocity.grid(), held), held, true, gridMass,
                gridVelocity);
 }
+
+template <class K>
+bool spreadToGrid(const ParticleSet& p, const std::array<std::vector<double>, 3>& values,
+                  double scale, VectorField& out) {
+    const TransferNodes held = transferNodes(out, 3, "spreadToGrid");
+    for (int c = 0; c < 3; ++c)
+        if (values[std::size_t(c)].size() != p.size())
+            throw std::invalid_argument("spreadToGrid: one value per particle expected");
+    const Grid& grid = out.grid();
+    std::atomic<bool> outside{false};
+    const StencilGrid g = held.stencilGrid(grid, outside);
+    const NodeNumbering number(grid, held.nodes.lo[2]);
+    NodeBuffer4 acc = makeNodeBuffer<4>(grid, held.nodes, [](int, int, int, Node4&) {});
+    const double *a0 = values[0].data(), *a1 = values[1].data(), *a2 = values[2].data();
+    const auto value = [=](std::size_t i) { return Node4{0.0, a0[i], a1[i], a2[i]} * scale; };
+    if (held.window)
+        scatterAll<K, false, true>(p, g, number, acc.data(), value);
+    else
+        scatterAll<K, false, false>(p, g, number, acc.data(), value);
+    if (out.ghosts() > 0) out.fill(0.0);
+    const auto u = out.view();
+    parallelFor(held.nodes, [&](int i, int j, int k) {
+        const Node4& n = acc[std::size_t(number(i, j, k))];
+        for (int c = 0; c < 3; ++c) u(i, j, k, c) = n[c + 1];
+    });
+    return !outside.load();
+}
+
+template bool spreadToGrid<M4PrimeKernel>(const ParticleSet&,
+                                          const std::array<std::vector<double>, 3>&, double,
+                                          VectorField&);
 
 void velocityFromMomentum(const ScalarField& gridMass, const VectorField& gridMomentum,
                           VectorField& gridVelocity) {

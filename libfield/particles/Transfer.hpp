@@ -15,8 +15,10 @@
 // parallel (slabs of one colour have disjoint footprints), and adds each slab's particles in
 // their stored order. Call sortByCell (particles/ParticleSort.hpp) now and then so that this
 // order is also cache friendly.
+#include <array>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "core/Field.hpp"
 #include "core/ParticleSet.hpp"
@@ -37,6 +39,17 @@ void particleToGridMomentum(const ParticleSet& p, KernelType kernel, bool withAf
 // As particleToGridMomentum, then v_i = (mv)_i / m_i where m_i > 0 and 0 elsewhere.
 void particleToGrid(const ParticleSet& p, KernelType kernel, bool withAffine, ScalarField& gridMass,
                     VectorField& gridVelocity);
+
+// out_i = Σ_p w_ip scale a_p for a 3-vector a_p per particle (values[c][p]) with the kernel K of
+// particles/Kernels.hpp: the scatter of particleToGridMomentum without the mass (vortex-in-cell's
+// ω_i = Σ_p α_p M4'(x_i − x_p) / ΔV, instantiated for M4PrimeKernel). out is overwritten over
+// the nodes it holds; on a slab window its ghost planes then hold what belongs to the
+// neighbours' planes (fold them with parallel::addGhostsToOwners). Returns false when a
+// footprint left the window (its entries beyond it dropped), so that a parallel caller can fail
+// on every rank alike.
+template <class K>
+bool spreadToGrid(const ParticleSet& p, const std::array<std::vector<double>, 3>& values,
+                  double scale, VectorField& out);
 
 // v_i = (mv)_i / m_i where m_i > 0, else 0, on the owned cells. velocity may be the momentum
 // field itself.

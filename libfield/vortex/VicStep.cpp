@@ -18,13 +18,12 @@ SpectralFilter dealiasOnly(const Settings& settings) { return {settings.dealias,
 class Transfers {
 public:
     explicit Transfers(const Spectral& spectral)
-        : grid_(spectral.grid()),
+        : spectral_(spectral), grid_(spectral.grid()),
           slabs_(spectral.communicator().isParallel() ? &spectral.slabs() : nullptr),
           comm_(&spectral.communicator()) {}
 
     void spread(const ParticleSet& p, VectorField& omega) const {
-        if (!slabs_) return spreadVorticity(p, omega);
-        spreadVorticityOnSlab(p, vicGhostPlanes(), *slabs_, *comm_, omega);
+        spreadVorticity(p, spectral_.slabs(), *comm_, omega);
     }
     void sampleVelocity(const VectorField& u, const PointArrays& x, PointArrays& v) const {
         if (!slabs_) return sampleVector(u, InterpolationKernel::m4prime, x, v);
@@ -51,6 +50,7 @@ private:
     Field<double> ghosted(const Field<double>& f) const {
         return parallel::withGhosts(f, vicGhostPlanes(), *slabs_, *comm_);
     }
+    const Spectral& spectral_;
     Grid grid_;
     const parallel::SlabDecomposition* slabs_;
     const parallel::Communicator* comm_;

@@ -15,6 +15,7 @@
 #include "particles/NodeBuffer.hpp"
 #include "particles/SlabPlan.hpp"
 #include "particles/Stencil.hpp"
+#include "particles/Transfer.hpp"
 
 namespace fieldkit::vortex {
 
@@ -205,54 +206,52 @@ bool onCellCentres(const Grid& grid, const PointArrays& x) {
     return true;
 }
 
-void spreadVorticity(const ParticleSet& p, VectorField& omega) {
-    requireWholeGrid(omega, 3, "omega");
-    if (!p.hasCirculation()) throw std::invalid_argument("spreadVorticity: particles lack alpha");
+namespace {
+
+// ω_i = α_i / ΔV on the cell centres just after a remesh, else particles/' scatter.
+bool spreadOrCopy(const ParticleSet& p, VectorField& omega) {
     const Grid& grid = omega.grid();
-    const NodeNumbering number(grid);
     const double invVolume = 1.0 / grid.cellVolume();
-    if (onCellCentres(grid, p.x)) {
-        auto w = omega.view();
-        parallelFor(grid.global(), [&](int i, int j, int k) {
-            const std::size_t q = std::size_t(number(i, j, k));
-            for (int c = 0; c < 3; ++c) w(i, j, k, c) = p.alpha[std::size_t(c)][q] * invVolume;
-        });
+    if (!onCellCentres(grid, p.x)) return spreadToGrid<M4PrimeKernel>(p, p.alpha, invVolume, omega);
+    const NodeNumbering number(grid);
+    const Box cells = grid.local();
+    const auto w = omega.view();
+    parallelFor(cells, [&](int i, int j, int k) {
+        const std::size_t q = std::size_t(number(i, j, k - cells.lo[2]));
+        for (int c = 0; c < 3; ++c) w(i, j, k, c) = p.alpha[std::size_t(c)][q] * invVolume;
+    });
+    return true;
+}
+
+} // namespace
+
+void spreadVorticity(const ParticleSet& p, const parallel::SlabDecomposition& slabs,
+                     const parallel::Communicator& comm, VectorField& omega) {
+    requireSlab(omega, 3, "omega");
+    if (!p.hasCirculation()) throw std::invalid_argument("spreadVorticity: particles lack alpha");
+    if (!comm.isParallel()) {
+        spreadOrCopy(p, omega);
         return;
     }
-    const StencilGrid g(grid);
-    NodeBuffer4 acc = makeNodeBuffer<4>(grid, [](int, int, int, Node4&) {});
-    const SlabPlan plan = planSlabs(p, g);
-    const double* x0 = p.x[0].data();
-    const double* x1 = p.x[1].data();
-    const double* x2 = p.x[2].data();
-    const double* a0 = p.alpha[0].data();
-    const double* a1 = p.alpha[1].data();
-    const double* a2 = p.alpha[2].data();
-    constexpr int W = M4PrimeKernel::width;
-    for (int colour = 0; colour < 2; ++colour) {
-#pragma omp parallel for schedule(dynamic, 1)
-        for (int s = colour; s < plan.slabs; s += 2)
-            for (std::size_t q = plan.begin[std::size_t(s)]; q < plan.begin[std::size_t(s) + 1];
-                 ++q) {
-                const std::size_t i = plan.particle(q);
-                Stencil<W> st;
-                computeStencil<M4PrimeKernel>(g, {x0[i], x1[i], x2[i]}, st);
-                const Node4 a = Node4{a0[i], a1[i], a2[i], 0.0} * invVolume;
-                for (int c = 0; c < W; ++c) {
-                    const std::int64_t oz = st.node[2][c] * number.nxy;
-                    for (int b = 0; b < W; ++b) {
-                        Node4* row = acc.data() + oz + st.node[1][b] * number.nx;
-                        const Node4 ayz = (st.w[2][c] * st.w[1][b]) * a;
-                        for (int e = 0; e < W; ++e) row[st.node[0][e]] += st.w[0][e] * ayz;
-                    }
-                }
-            }
-    }
-    const auto w = omega.view();
-    parallelFor(grid.global(), [&](int i, int j, int k) {
-        const Node4& n = acc[std::size_t(number(i, j, k))];
-        for (int c = 0; c < 3; ++c) w(i, j, k, c) = n[c];
+    const int ghosts = vicGhostPlanes();
+    VectorField spread(omega.grid(), 3, ghosts, "omegaSpread"); // zero, ghosts included
+    const bool inside = spreadOrCopy(p, spread);
+    // Every rank takes part in the exchange, whichever path it took above.
+    if (!comm.allTrue(inside))
+        throw RunError("vortex3d -parallel: a point's kernel footprint reaches beyond the " +
+                       std::to_string(ghosts) +
+                       " ghost planes of a slab; reduce maxCo or deltaT (Courant number <= 1)");
+    parallel::addGhostsToOwners(spread, slabs, comm);
+    const auto from = spread.view();
+    const auto to = omega.view();
+    parallelFor(omega.interior(), [&](int i, int j, int k) {
+        for (int c = 0; c < 3; ++c) to(i, j, k, c) = from(i, j, k, c);
     });
+}
+
+void spreadVorticity(const ParticleSet& p, VectorField& omega) {
+    const auto serial = parallel::Communicator::serial();
+    spreadVorticity(p, parallel::SlabDecomposition(omega.grid(), serial), serial, omega);
 }
 
 void sampleVector(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
@@ -321,70 +320,6 @@ int vicGhostPlanes() { return M4PrimeKernel::width / 2 + 2; }
 void sampleVectorOnSlab(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
                         PointArrays& values) {
     VectorSampler(f, VectorSampler::slab).sample(kernel, x, values);
-}
-
-void spreadVorticityOnSlab(const ParticleSet& p, int ghosts,
-                           const parallel::SlabDecomposition& slabs,
-                           const parallel::Communicator& comm, VectorField& omega) {
-    requireSlab(omega, 3, "omega");
-    if (!p.hasCirculation()) throw std::invalid_argument("spreadVorticity: particles lack alpha");
-    const Grid& grid = omega.grid();
-    const double invVolume = 1.0 / grid.cellVolume();
-    VectorField spread(grid, 3, ghosts, "omegaSpread"); // zero, ghosts included
-    const SlabPlanes planes(spread);
-    const NodeNumbering number(grid);
-    const Box cells = grid.local();
-    int outside = 0;
-    if (onCellCentres(grid, p.x)) { // just remeshed: the node values, as serially
-        const auto w = spread.view();
-        parallelFor(cells, [&](int i, int j, int k) {
-            const std::size_t q = std::size_t(number(i, j, k - cells.lo[2]));
-            for (int c = 0; c < 3; ++c) w(i, j, k, c) = p.alpha[std::size_t(c)][q] * invVolume;
-        });
-    } else {
-        // The serial scatter's race-free colouring (SlabPlan.hpp) holds on the slab's buffer
-        // too: its entries image distinct grid nodes for footprints of distinct nodes.
-        NodeBuffer4 acc = planes.buffer<Node4>([](int, int, int, Node4&) {});
-        const StencilGrid g(grid);
-        const SlabPlan plan = planSlabs(p, g);
-        constexpr int W = M4PrimeKernel::width;
-        for (int colour = 0; colour < 2; ++colour) {
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : outside)
-            for (int sl = colour; sl < plan.slabs; sl += 2)
-                for (std::size_t q = plan.begin[std::size_t(sl)];
-                     q < plan.begin[std::size_t(sl) + 1]; ++q) {
-                    const std::size_t i = plan.particle(q);
-                    Stencil<W> st;
-                    if (!planes.stencil<M4PrimeKernel>(g, {p.x[0][i], p.x[1][i], p.x[2][i]}, st)) {
-                        ++outside;
-                        continue;
-                    }
-                    const Node4 a =
-                        Node4{p.alpha[0][i], p.alpha[1][i], p.alpha[2][i], 0.0} * invVolume;
-                    for (int c = 0; c < W; ++c) {
-                        const std::int64_t oz = st.node[2][c] * number.nxy;
-                        for (int b = 0; b < W; ++b) {
-                            Node4* row = acc.data() + oz + st.node[1][b] * number.nx;
-                            const Node4 ayz = (st.w[2][c] * st.w[1][b]) * a;
-                            for (int e = 0; e < W; ++e) row[st.node[0][e]] += st.w[0][e] * ayz;
-                        }
-                    }
-                }
-        }
-        const auto w = spread.view();
-        planes.forEachNode([&](int i, int j, int k, std::size_t n) {
-            for (int c = 0; c < 3; ++c) w(i, j, k, c) = acc[n][c];
-        });
-    }
-    // Every rank takes part in the exchange, whichever path it took above.
-    outside = int(comm.sum(std::int64_t(outside)));
-    requireInside(outside, ghosts);
-    parallel::addGhostsToOwners(spread, slabs, comm);
-    const auto from = spread.view();
-    const auto to = omega.view();
-    parallelFor(cells, [&](int i, int j, int k) {
-        for (int c = 0; c < 3; ++c) to(i, j, k, c) = from(i, j, k, c);
-    });
 }
 
 void sampleVelocityAndGradientOnSlab(const VectorField& u, const GradientField& gradU,

@@ -14,7 +14,7 @@
 #include "parallel/Communicator.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "vortex/InterpolationKernels.hpp"
-#include "vortex/VortexSpectral.hpp"
+#include "spectral/Spectral.hpp"
 
 namespace fieldkit::vortex {
 
@@ -27,7 +27,15 @@ using PointArrays = std::array<std::vector<double>, 3>; // x, y, z of each point
 // weights of a point at a centre are 1 and 0 to round-off) and depends on the points alone.
 bool onCellCentres(const Grid& grid, const PointArrays& x);
 
-// ω_i = Σ_p α_p M4'((x_i − x_p)/dx) / ΔV over particles that carry alpha.
+// ω_i = Σ_p α_p M4'((x_i − x_p)/dx) / ΔV over particles that carry alpha: particles/' scatter
+// (spreadToGrid), or a copy of α/ΔV on the cell centres. On the slab of a parallel run
+// (collective) the particles are spread into a copy of the slab with vicGhostPlanes() ghost
+// planes (x and y wrapped, z not), the ghost planes are added to the planes they image on the
+// owning ranks (parallel::addGhostsToOwners), and omega (the slab) is the result; a footprint
+// beyond the ghost planes is a RunError on every rank.
+void spreadVorticity(const ParticleSet& p, const parallel::SlabDecomposition& slabs,
+                     const parallel::Communicator& comm, VectorField& omega);
+// The same on the whole grid of one rank.
 void spreadVorticity(const ParticleSet& p, VectorField& omega);
 
 // values[c][q] = f_c(x_q) = Σ_i w_i(x_q) f_c,i with the kernel, for a 3-component field.
@@ -78,14 +86,6 @@ void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
 // in (z0 − 2, z0 + planes + 2) and its M4' footprint floor(s − ½) − 1 ... floor(s − ½) + 2 in
 // planes z0 − 4 ... z0 + planes + 3: 4 ghost planes each side.
 int vicGhostPlanes();
-
-// spreadVorticity on the slab (collective): the particles are spread into a copy of the slab
-// with `ghosts` ghost planes (x and y wrapped, z not), the ghost planes are added to the planes
-// they image on the owning ranks (parallel::addGhostsToOwners), and omega (the slab, no ghosts)
-// is the result. RunError when a footprint reaches beyond the ghost planes.
-void spreadVorticityOnSlab(const ParticleSet& p, int ghosts,
-                           const parallel::SlabDecomposition& slabs,
-                           const parallel::Communicator& comm, VectorField& omega);
 
 // sampleVelocityAndGradient on the slab: u and gradU hold the rank's planes and the same number
 // of ghost planes filled by parallel::fillGhosts. RunError as in sampleVectorOnSlab.
