@@ -2,6 +2,7 @@ target_sources(field PRIVATE
   AtomicFile.cpp
   Csv.cpp
   FieldFile.cpp
+  FiniteCheck.cpp
   Hdf5.cpp
   Hdf5Attributes.cpp
   Hdf5Inspect.cpp

@@ -57,6 +57,10 @@ SolverRun::SolverRun(const Case& c, std::string solver, Log& log,
 }
 
 void SolverRun::startClock(double time, std::int64_t step) {
+    startClock(time, step, case_->control());
+}
+
+void SolverRun::startClock(double time, std::int64_t step, const ControlSettings& control) {
     // Rows after the start time belong to a run being replaced. A run that is not a restart
     // writes the start time's row itself, so that row goes too (else a run killed before its
     // first write, then run again, would leave the start row twice).
@@ -64,7 +68,7 @@ void SolverRun::startClock(double time, std::int64_t step) {
     if (comm_.isRoot()) io::truncatePostProcessing(case_->dir(), time - margin);
     namedTimes_ = {{start_.name, time}};
     lastName_ = start_.name;
-    clock_ = std::make_unique<TimeControl>(case_->control(), time, step);
+    clock_ = std::make_unique<TimeControl>(control, time, step);
     startStep_ = step;
     loopStart_ = std::chrono::steady_clock::now();
     loopCpuStart_ = processCpuSeconds();
@@ -171,7 +175,7 @@ std::string communicationSummary(const parallel::Communicator& comm, std::int64_
 
 } // namespace
 
-void SolverRun::finish(const std::string& closing) {
+void SolverRun::finish(const std::vector<std::string>& closing) {
     const std::string communication = comm_.isParallel() && clock_
                                           ? communicationSummary(comm_, clock_->step() - startStep_)
                                           : std::string();
@@ -187,7 +191,8 @@ void SolverRun::finish(const std::string& closing) {
     // Serially the flag itself (as before: also a signal after the last step's check).
     if (stopping_ || (!comm_.isParallel() && fieldkit::stopRequested()))
         log_->info("Stopped by signal: wrote time " + lastName_);
-    if (!closing.empty()) log_->info(closing);
+    for (const std::string& line : closing)
+        if (!line.empty()) log_->info(line);
     if (!timeLoop.empty()) log_->info(timeLoop);
     if (!communication.empty()) log_->info(communication);
     log_->executionTime();

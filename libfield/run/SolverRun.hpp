@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "case/Case.hpp"
 #include "io/FileMeta.hpp"
@@ -45,7 +46,10 @@ public:
     // Starts the clock at the start directory's recorded time and step (read by the solver from
     // it), and cuts postProcessing/*.csv after that time: a restart keeps every row up to and
     // including its start (the name is rounded to timePrecision; the recorded time is exact).
+    // A solver whose step the case's controlDict does not set alone (lbm3d: deltaT from the
+    // lattice units) passes the settings its clock runs on.
     void startClock(double time, std::int64_t step);
+    void startClock(double time, std::int64_t step, const ControlSettings& control);
     TimeControl& clock() { return *clock_; }
     const TimeControl& clock() const { return *clock_; }
 
@@ -62,8 +66,9 @@ public:
 
     // The log lines and progress bar of one step: every step on the bar, a "Time =" line at writes.
     void reportStep(const std::string& summary, bool written);
-    // Ends the run: the final timing and "End".
-    void finish(const std::string& closing = {});
+    // Ends the run: the closing lines (empty ones skipped), the final timing and "End".
+    void finish(const std::vector<std::string>& closing);
+    void finish(const std::string& closing = {}) { finish(std::vector<std::string>{closing}); }
 
 private:
     void writeTimeFiles(const FileWriter& writeFiles);

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "core/Loop.hpp"
+#include "io/FiniteCheck.hpp"
 #include "io/FieldFile.hpp"
 
 namespace fieldkit::lbm3d {
@@ -22,15 +23,6 @@ const std::string fHoldsDeviations = "f_q - w_q";
 
 std::string precisionName(const Setup& s) {
     return s.lattice.precision == lbm::Precision::float32 ? "float" : "double";
-}
-
-void checkFinite(const Field<double>& f, const std::filesystem::path& file, const std::string& name,
-                 const parallel::Communicator& comm) {
-    bool bad = false;
-    for (std::int64_t n = 0; n < f.size() && !bad; ++n) bad = !std::isfinite(f.data()[n]);
-    if (comm.anyTrue(bad))
-        throw InputError(file.string() + ": dataset '" + name +
-                         "' holds a non-finite value; expected finite numbers");
 }
 
 // The first value of the slab failing `ok` (NaN: none), combined over the ranks as the smallest
@@ -100,7 +92,7 @@ std::optional<ScalarField> readSolidDistance(const std::filesystem::path& fields
                          "beside the solid mask)");
     ScalarField d = makeScalarField(g, "solidDistance");
     in.read("solidDistance", d);
-    checkFinite(d, fields, "solidDistance", comm);
+    io::requireFinite(d, fields, "solidDistance", comm);
     return d;
 }
 
@@ -132,12 +124,12 @@ Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup&
     }
     VectorField U = makeVectorField(g, "U");
     in.read("U", U);
-    checkFinite(U, fields, "U", comm);
+    io::requireFinite(U, fields, "U", comm);
     ScalarField rho = makeScalarField(g, "rho");
     const bool hasRho = in.has("rho"), hasP = in.has("p");
     if (hasRho) {
         in.read("rho", rho);
-        checkFinite(rho, fields, "rho", comm);
+        io::requireFinite(rho, fields, "rho", comm);
         if (const auto bad = firstFailing(
                 rho, [](double v) { return v > 0; }, comm, false))
             throw InputError(fields.string() + ": dataset 'rho' holds " + std::to_string(*bad) +
@@ -146,7 +138,7 @@ Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup&
             rho.data()[n] = s.units.densityToLattice(rho.data()[n]);
     } else if (hasP) {
         in.read("p", rho);
-        checkFinite(rho, fields, "p", comm);
+        io::requireFinite(rho, fields, "p", comm);
         for (std::int64_t n = 0; n < rho.size(); ++n)
             rho.data()[n] = s.units.densityFromPressure(rho.data()[n]);
     }

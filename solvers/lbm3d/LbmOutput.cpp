@@ -4,6 +4,7 @@
 
 #include "LbmFiles.hpp"
 #include "core/Loop.hpp"
+#include "run/Health.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -54,25 +55,25 @@ Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBol
     double summed[3] = {lattice[0], lattice[1], lattice[2]};
     if (comm_.isParallel()) comm_.sum(std::span<double>(summed));
     const Vec3 force = setup_->units.forceToPhysical(Vec3(summed[0], summed[1], summed[2]));
+    force_ = force;
     const std::string when =
         "step " + std::to_string(step) + " (time " + std::to_string(time) + ")";
     const std::string hint = "; the run is unstable (raise tau or lower the lattice velocity, i.e. "
                              "the Mach number); the last written time is kept";
-    if (!std::isfinite(d.mass) || !std::isfinite(d.kineticEnergy) || !force.allFinite())
-        throw RunError(when + ": non-finite density or velocity" + hint);
     // A stable run stays far below the lattice speed of sound c_s = dx/(dt sqrt 3) (the input is
     // held to Mach 0.3): a non-positive mass, a negative density or an rms speed above c_s is a
     // blow-up in progress.
     const double cs2 = std::pow(setup_->units.dx() / setup_->units.dt(), 2) / 3;
-    if (!(d.mass > 0))
-        throw RunError(when + ": total mass " + std::to_string(d.mass) + " is not positive" + hint);
+    HealthRules rules;
+    rules.nonFinite = "density or velocity";
+    rules.positiveMass = true;
+    rules.maxKineticEnergy = 0.5 * cs2;
+    rules.energyLimit = "c_s^2/2 = " + std::to_string(0.5 * cs2);
+    checkHealthy(d, rules, when, hint, force.allFinite());
     const auto rho = rho_.view(); // 0 on solid nodes, never negative on fluid ones
     const double lowest = comm_.min(
         -parallelMax(rho_.interior(), [&](int i, int j, int k) { return -rho(i, j, k); }));
     if (lowest < 0) throw RunError(when + ": negative density " + std::to_string(lowest) + hint);
-    if (d.kineticEnergy > 0.5 * cs2)
-        throw RunError(when + ": runaway kinetic energy " + std::to_string(d.kineticEnergy) +
-                       " above c_s^2/2 = " + std::to_string(0.5 * cs2) + hint);
     const double rate = energyRate_.add(time, d.kineticEnergy); // on every rank alike
     if (diagnostics_) diagnostics_->write(time, d, {rate});
     if (forces_) {

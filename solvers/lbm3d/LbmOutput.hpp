@@ -28,6 +28,11 @@ public:
     // On a restart: −dE/dt continues from the CSV's rows up to the start time (collective).
     void continueEnergyHistory();
     void flush();
+    // What the last sample saw: the physical rho and U of the rank's slab, and the force on the
+    // obstacles summed over the ranks (physical units).
+    const ScalarField& rho() const { return rho_; }
+    const VectorField& U() const { return U_; }
+    const Vec3& obstacleForce() const { return force_; }
 
 private:
     const Case* case_;
@@ -40,6 +45,7 @@ private:
     EnergyRate energyRate_; // dissipationFromEnergy, −dE/dt (METHODS §6)
     ScalarField rho_;
     VectorField U_;
+    Vec3 force_ = Vec3::Zero();
 };
 
 } // namespace fieldkit::lbm3d

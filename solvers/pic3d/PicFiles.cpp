@@ -1,6 +1,7 @@
 #include "PicFiles.hpp"
 
 #include "core/Error.hpp"
+#include "io/FiniteCheck.hpp"
 #include "io/FieldFile.hpp"
 #include "io/ParticleFile.hpp"
 #include "parallel/Halo.hpp"
@@ -10,17 +11,6 @@
 namespace fieldkit::pic3d {
 
 namespace {
-
-// Every rank checks its part; the verdict is shared so that all ranks throw together.
-void checkFinite(const double* values, std::int64_t n, const std::filesystem::path& file,
-                 const std::string& name, const parallel::Communicator& comm) {
-    bool bad = false;
-    for (std::int64_t i = 0; i < n; ++i)
-        if (!std::isfinite(values[i])) bad = true;
-    if (comm.anyTrue(bad))
-        throw InputError(file.string() + ": dataset '" + name +
-                         "' holds a non-finite value; expected finite numbers");
-}
 
 // C_p from one APIC grid-to-particle of the grid velocity (ghosts filled), keeping v_p.
 void affineFromGrid(ParticleSet& p, const Settings& settings, const VectorField& U) {
@@ -41,7 +31,7 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
                          ": not found; expected the start time's fields (run setFields)");
     const io::FieldFileReader fields(fieldsPath, slabs.localGrid());
     fields.read("U", s.gridVelocity);
-    checkFinite(s.gridVelocity.data(), s.gridVelocity.size(), fieldsPath, "U", comm);
+    io::requireFinite(s.gridVelocity, fieldsPath, "U", comm);
     if (fields.has("p")) fields.read("p", s.pressure);
     Start result;
     result.time = fields.meta().time;
@@ -53,9 +43,7 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
         io::FileMeta meta;
         s.particles = io::readParticles(particlesPath, g, slabs, meta);
         for (int a = 0; a < 3; ++a)
-            checkFinite(s.particles.v[std::size_t(a)].data(),
-                        std::int64_t(s.particles.v[std::size_t(a)].size()), particlesPath, "v",
-                        comm);
+            io::requireFinite(s.particles.v[std::size_t(a)], particlesPath, "v", comm);
     } else {
         s.particles = seedParticlesOfCells(g, slabs.localGrid().local(), settings.particlesPerCell,
                                            settings.seed, c.physics().rho);

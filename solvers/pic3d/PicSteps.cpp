@@ -9,34 +9,27 @@
 
 namespace fieldkit::pic3d {
 
-void advectParticles(State& s, const Settings& settings, double dt) {
-    advect(s.particles, settings.advection, dt, s.gridVelocity, settings.kernel);
-}
-
 void advectParticles(State& s, const Settings& settings, double dt,
                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm) {
-    if (!comm.isParallel()) return advectParticles(s, settings, dt);
-    if (settings.advection == AdvectionScheme::forwardEuler) {
+    if (!comm.isParallel() || settings.advection == AdvectionScheme::forwardEuler) {
         advect(s.particles, settings.advection, dt, s.gridVelocity, settings.kernel);
     } else {
         const VectorField u =
             parallel::withGhosts(s.gridVelocity, advectionGhostPlanes, slabs, comm);
         advect(s.particles, settings.advection, dt, u, settings.kernel);
     }
-    parallel::migrateParticles(s.particles, slabs, comm); // advect wrapped them into the box
-}
-
-void transferToGrid(State& s, const Settings& settings) {
-    const bool affine = settings.transfer == TransferScheme::apic;
-    particleToGrid(s.particles, settings.kernel, affine, s.gridMass, s.gridVelocity);
-    std::copy(s.gridVelocity.data(), s.gridVelocity.data() + s.gridVelocity.size(),
-              s.gridVelocityOld.data());
+    if (comm.isParallel()) parallel::migrateParticles(s.particles, slabs, comm); // wrapped above
 }
 
 void transferToGrid(State& s, const Settings& settings, const parallel::SlabDecomposition& slabs,
                     const parallel::Communicator& comm) {
-    if (!comm.isParallel()) return transferToGrid(s, settings);
     const bool affine = settings.transfer == TransferScheme::apic;
+    if (!comm.isParallel()) {
+        particleToGrid(s.particles, settings.kernel, affine, s.gridMass, s.gridVelocity);
+        std::copy(s.gridVelocity.data(), s.gridVelocity.data() + s.gridVelocity.size(),
+                  s.gridVelocityOld.data());
+        return;
+    }
     particleToGridMomentum(s.particles, settings.kernel, affine, s.gridMass, s.gridVelocity);
     parallel::addGhostsToOwners(s.gridMass, slabs, comm);
     parallel::addGhostsToOwners(s.gridVelocity, slabs, comm);
@@ -70,16 +63,12 @@ void projectVelocity(State& s, const Settings& settings, Spectral* spectral, dou
     spectral->project(s.gridVelocity, s.pressure, rho, dt, d);
 }
 
-void transferToParticles(State& s, const Settings& settings) {
-    gridToParticle(s.particles, settings.kernel, settings.transfer, settings.flipRatio,
-                   s.gridVelocity, s.gridVelocityOld);
-}
-
 void transferToParticles(State& s, const Settings& settings,
                          const parallel::SlabDecomposition& slabs,
                          const parallel::Communicator& comm) {
     parallel::fillGhosts(s.gridVelocity, slabs, comm);
-    transferToParticles(s, settings);
+    gridToParticle(s.particles, settings.kernel, settings.transfer, settings.flipRatio,
+                   s.gridVelocity, s.gridVelocityOld);
 }
 
 namespace {
@@ -103,15 +92,6 @@ std::optional<double> deltaTFromRate(double rate, std::optional<double> maxCo) {
 } // namespace
 
 // The Courant number of a particle is sum_a |v_a| dt / dx_a (the 3D advective limit).
-double courantNumber(const State& s, const Grid& g, double dt) {
-    return dt * maxParticleSpeedOverSpacing(s, g);
-}
-
-std::optional<double> courantDeltaT(const State& s, const Grid& g, std::optional<double> maxCo) {
-    if (!maxCo) return std::nullopt;
-    return deltaTFromRate(maxParticleSpeedOverSpacing(s, g), maxCo);
-}
-
 double courantNumber(const State& s, const Grid& g, double dt, const parallel::Communicator& comm) {
     return dt * comm.max(maxParticleSpeedOverSpacing(s, g));
 }

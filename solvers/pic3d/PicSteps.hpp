@@ -1,7 +1,7 @@
 #pragma once
-// The steps of one pic3d time step, in the order of METHODS.md section 2. The forms with
-// (slabs, comm) are a -parallel run's, on this rank's slab of the grid and its particles;
-// with the serial stand-in communicator they are the serial steps.
+// The steps of one pic3d time step, in the order of METHODS.md section 2, on this rank's slab
+// of the grid and its particles; with the serial stand-in communicator (the slab is the whole
+// grid) they are the serial steps and make no MPI call.
 #include <optional>
 
 #include "PicSettings.hpp"
@@ -22,16 +22,14 @@ constexpr int transferGhostPlanes = 3;
 // of it) before the 3 planes of a transfer: 5.
 constexpr int advectionGhostPlanes = 5;
 
-// 1. x_p += dt v_p (euler) or through the grid velocity (rk2, rk3); wrapped into the box.
-void advectParticles(State& s, const Settings& settings, double dt);
-// 1. on slabs: the same, then each particle migrates to the rank owning its cell. rk2 and rk3
-//    sample a copy of the velocity with advectionGhostPlanes filled.
+// 1. x_p += dt v_p (euler) or through the grid velocity (rk2, rk3); wrapped into the box. On
+//    slabs each particle then migrates to the rank owning its cell; rk2 and rk3 sample a copy
+//    of the velocity with advectionGhostPlanes filled.
 void advectParticles(State& s, const Settings& settings, double dt,
                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm);
-// 2. m_i, v_i from the particles (with APIC's affine term); v_i^old kept for FLIP.
-void transferToGrid(State& s, const Settings& settings);
-// 2. on slabs: m_i and (mv)_i into the slab and its ghost planes, the ghosts added into the
-//    cells they image (parallel::addGhostsToOwners), then v_i = (mv)_i / m_i.
+// 2. m_i, v_i from the particles (with APIC's affine term); v_i^old kept for FLIP. On slabs
+//    m_i and (mv)_i go into the slab and its ghost planes, the ghosts are added into the cells
+//    they image (parallel::addGhostsToOwners), then v_i = (mv)_i / m_i.
 void transferToGrid(State& s, const Settings& settings, const parallel::SlabDecomposition& slabs,
                     const parallel::Communicator& comm);
 // 3. v_i += g dt where m_i > 0, and the exact viscous factor exp(-nu k^2 dt) (spectral may be
@@ -39,20 +37,18 @@ void transferToGrid(State& s, const Settings& settings, const parallel::SlabDeco
 void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt);
 // 4. v_i <- P v_i, and the pressure p (spectral may be null with projection = none).
 void projectVelocity(State& s, const Settings& settings, Spectral* spectral, double rho, double dt);
-// 5. v_p (and C_p) from the grid.
-void transferToParticles(State& s, const Settings& settings);
-// 5. on slabs: the ghost planes of v_i filled from their owners first.
+// 5. v_p (and C_p) from the grid; on slabs the ghost planes of v_i filled from their owners
+//    first.
 void transferToParticles(State& s, const Settings& settings,
                          const parallel::SlabDecomposition& slabs,
                          const parallel::Communicator& comm);
 
-// The largest step maxCo allows on the fastest particle (nothing when all are at rest).
-std::optional<double> courantDeltaT(const State& s, const Grid& g, std::optional<double> maxCo);
-// The fastest particle's Courant number max |v_p| dt / dx.
-double courantNumber(const State& s, const Grid& g, double dt);
-// The same over the particles of every rank.
-std::optional<double> courantDeltaT(const State& s, const Grid& g, std::optional<double> maxCo,
-                                    const parallel::Communicator& comm);
-double courantNumber(const State& s, const Grid& g, double dt, const parallel::Communicator& comm);
+// The largest step maxCo allows on the fastest particle of every rank (nothing when all are at
+// rest), and the fastest particle's Courant number max |v_p| dt / dx.
+std::optional<double>
+courantDeltaT(const State& s, const Grid& g, std::optional<double> maxCo,
+              const parallel::Communicator& comm = parallel::Communicator::serial());
+double courantNumber(const State& s, const Grid& g, double dt,
+                     const parallel::Communicator& comm = parallel::Communicator::serial());
 
 } // namespace fieldkit::pic3d

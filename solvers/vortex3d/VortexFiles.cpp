@@ -4,6 +4,7 @@
 
 #include "core/Error.hpp"
 #include "io/FieldFile.hpp"
+#include "io/FiniteCheck.hpp"
 #include "io/ParticleFile.hpp"
 
 namespace fieldkit::vortex3d {
@@ -13,17 +14,6 @@ using namespace fieldkit::vortex;
 namespace {
 
 constexpr const char* solverName = "vortex3d";
-
-// Every rank checks its slab; the verdict is shared so that all ranks throw together.
-void checkFinite(const Field<double>& f, const std::filesystem::path& file, const std::string& name,
-                 const parallel::Communicator* comm) {
-    bool bad = false;
-    for (std::int64_t n = 0; n < f.size() && !bad; ++n) bad = !std::isfinite(f.data()[n]);
-    if (comm) bad = comm->anyTrue(bad);
-    if (bad)
-        throw InputError(file.string() + ": dataset '" + name +
-                         "' holds a non-finite value; expected finite numbers");
-}
 
 // ω = ∇ × P U, for a start from a velocity alone.
 VectorField vorticityOfVelocity(VectorField U, Spectral& spectral, const Settings& settings) {
@@ -40,8 +30,7 @@ VectorField vorticityOfVelocity(VectorField U, Spectral& spectral, const Setting
 Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry& start,
                     Spectral& spectral, SolverState& s) {
     const Grid& g = spectral.grid(); // the whole grid, or this rank's slab
-    const parallel::Communicator* comm =
-        spectral.communicator().isParallel() ? &spectral.communicator() : nullptr;
+    const parallel::Communicator& comm = spectral.communicator();
     const auto fieldsPath = start.path / "fields.h5";
     if (!std::filesystem::exists(fieldsPath))
         throw InputError(fieldsPath.string() +
@@ -53,11 +42,11 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
     VectorField U(g, 3, 0, "U"), omega(g, 3, 0, "omega");
     if (hasU) {
         fields.read("U", U);
-        checkFinite(U, fieldsPath, "U", comm);
+        io::requireFinite(U, fieldsPath, "U", comm);
     }
     if (hasOmega) {
         fields.read("omega", omega);
-        checkFinite(omega, fieldsPath, "omega", comm);
+        io::requireFinite(omega, fieldsPath, "omega", comm);
     }
     // A time this solver wrote continues exactly; anything else is a fresh initial state.
     const bool ours = fields.meta().solver == solverName;
@@ -78,17 +67,12 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
         if (std::filesystem::exists(particlesPath)) {
             // On slabs: the particles of this rank's slab, from a file of any rank count.
             io::FileMeta particlesMeta;
-            ParticleSet p =
-                comm ? io::readParticles(particlesPath, c.grid(), spectral.slabs(), particlesMeta)
-                     : io::readParticles(particlesPath, g);
+            ParticleSet p = comm.isParallel() ? io::readParticles(particlesPath, c.grid(),
+                                                                  spectral.slabs(), particlesMeta)
+                                              : io::readParticles(particlesPath, g);
             if (p.hasCirculation()) {
-                bool bad = false;
-                for (int a = 0; a < 3 && !bad; ++a)
-                    for (double x : p.alpha[std::size_t(a)]) bad = bad || !std::isfinite(x);
-                if (comm) bad = comm->anyTrue(bad);
-                if (bad)
-                    throw InputError(particlesPath.string() +
-                                     ": dataset 'alpha' holds a non-finite value");
+                for (int a = 0; a < 3; ++a)
+                    io::requireFinite(p.alpha[std::size_t(a)], particlesPath, "alpha", comm);
                 s.vic->particles = std::move(p);
                 if (ours && fields.hasAttribute("timeSinceRemesh"))
                     s.vic->timeSinceRemesh = fields.attribute<double>("timeSinceRemesh");

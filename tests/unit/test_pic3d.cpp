@@ -68,12 +68,14 @@ RotationResult rotate(TransferScheme transfer, KernelType kernel) {
     const PhysicalProperties still{};
     const Vec3 L0 = angularMomentum(state, g, kernel);
     RotationResult r;
+    const auto serial = parallel::Communicator::serial();
+    const parallel::SlabDecomposition whole(g, serial);
     for (int n = 0; n < steps; ++n) {
-        advectParticles(state, s, dt);
-        transferToGrid(state, s);
+        advectParticles(state, s, dt, whole, serial);
+        transferToGrid(state, s, whole, serial);
         applyForces(state, still, nullptr, dt);
         projectVelocity(state, s, nullptr, 1.0, dt);
-        transferToParticles(state, s);
+        transferToParticles(state, s, whole, serial);
         const Vec3 L = angularMomentum(state, g, kernel);
         r.maxRelativeChange = std::max(r.maxRelativeChange, (L - L0).norm() / L0.norm());
         r.finalRatio = L[2] / L0[2];
@@ -126,7 +128,8 @@ TEST(Pic3dProjection, SpectralProjectionLeavesSpectralDivergenceAtRoundOff) {
     s.projection = Projection::spectral;
     s.transfer = TransferScheme::pic;
     State state = randomParticles(g);
-    transferToGrid(state, s);
+    transferToGrid(state, s, parallel::SlabDecomposition(g, parallel::Communicator::serial()),
+                   parallel::Communicator::serial());
     projectVelocity(state, s, &spectral, 1.0, 0.01);
     ScalarField div(g, 1);
     spectral.divergence(state.gridVelocity, div);
@@ -147,7 +150,8 @@ TEST(Pic3dProjection, CentralDifferenceProjectionLeavesMaxDivergenceAtRoundOff) 
     s.projection = Projection::centralDifference;
     s.transfer = TransferScheme::pic;
     State state = randomParticles(g);
-    transferToGrid(state, s);
+    transferToGrid(state, s, parallel::SlabDecomposition(g, parallel::Communicator::serial()),
+                   parallel::Communicator::serial());
     projectVelocity(state, s, &spectral, 1.0, 0.01);
     double maxU = 0;
     for (std::int64_t n = 0; n < state.gridVelocity.size(); ++n)

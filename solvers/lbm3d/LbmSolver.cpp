@@ -1,0 +1,108 @@
+#include "LbmSolver.hpp"
+
+#include <sstream>
+
+#include "LbmFiles.hpp"
+
+namespace fieldkit::lbm3d {
+
+namespace {
+
+std::string describe(const Setup& s, double mach) {
+    std::ostringstream o;
+    o << lbm::latticeInfo(s.lattice.lattice).name << ", collision "
+      << lbm::toString(s.lattice.collision) << ", "
+      << (s.lattice.precision == lbm::Precision::float32 ? "float" : "double") << " populations, "
+      << (s.lattice.streaming == lbm::Streaming::inPlace ? "in-place (AA) streaming"
+                                                         : "two lattices")
+      << "; tau = " << s.units.tau() << ", lattice viscosity " << s.units.nuLattice()
+      << ", lattice Mach number " << mach << ", deltaT " << s.units.dt();
+    return o.str();
+}
+
+} // namespace
+
+LbmSolver::LbmSolver(const Case& c, const Setup& setup, const parallel::SlabDecomposition& slabs,
+                     SolverRun& run, Log& log)
+    : case_(c), setup_(setup), slabs_(slabs), run_(run), comm_(run.communicator()) {
+    const Grid& slab = slabs.localGrid();
+    const auto fields = fieldsFile(run.start());
+    obstacles_ = readSolid(fields, slab, solid_, comm_);
+    if (obstacles_ && setup.interpolatedObstacles)
+        solidDistance_ = readSolidDistance(fields, slab, comm_);
+    const ScalarField* distance = solidDistance_ ? &*solidDistance_ : nullptr;
+    lbm_ = lbm::LatticeBoltzmann::create(slabs, comm_, setup.faces, obstacles_ ? &solid_ : nullptr,
+                                         setup.lattice, distance);
+    const Start start = readStart(fields, slab, setup, *lbm_, comm_);
+    const MachCheck mach = checkMach(c, setup, start.fastestSpeed);
+
+    run.startClock(start.time, start.step, setup.control); // deltaT from the units
+    log.info("Starting from time " + run.start().name +
+             (start.fromPopulations ? " (populations)" : " (equilibrium of U and rho)"));
+    log.info(describe(setup, mach.mach));
+    if (obstacles_)
+        log.info(distance ? "Obstacles: interpolated bounce-back (Bouzidi, linear) on solidDistance"
+                          : "Obstacles: half-way bounce-back on the solid mask");
+    std::ostringstream memory;
+    memory << "Populations take " << double(lbm_->populationBytes()) / (1 << 20) << " MiB";
+    if (comm_.isParallel())
+        memory << " on rank 0; population halo " << lbm_->haloBytesPerStep()
+               << " bytes sent per step by rank 0";
+    log.info(memory.str());
+    if (setup.tauGiven) log.info("tau from lbm3dDict fixes deltaT; controlDict deltaT is not used");
+    if (setup.streamingByDefault)
+        log.info("Note: streaming = inPlace is now the default (it was twoLattice: the results "
+                 "are the same bit for bit, in half the memory); lbm3dDict streaming = twoLattice "
+                 "keeps two lattices");
+    if (mach.warning) log.warning(*mach.warning);
+    log.info("");
+
+    output_ = std::make_unique<Output>(c, setup, obstacles_, slabs, comm_);
+    if (!run.restarted())
+        d_ = output_->sample(run.clock().time(), run.clock().step(), *lbm_);
+    else
+        output_->continueEnergyHistory();
+}
+
+void LbmSolver::step(double) {
+    stages().time("streamCollide", [&] { lbm_->step(); }); // boundaries and halo included
+}
+
+void LbmSolver::sample() { d_ = output_->sample(run_.clock().time(), run_.clock().step(), *lbm_); }
+
+void LbmSolver::write(const std::filesystem::path& dir, const io::FileMeta& meta) {
+    writeTimeFiles(dir, meta, slabs_.localGrid(), setup_, *lbm_, obstacles_ ? &solid_ : nullptr,
+                   solidDistance_ ? &*solidDistance_ : nullptr, comm_);
+}
+
+std::string LbmSolver::summary(double) const {
+    std::ostringstream o;
+    o << "mass = " << d_.mass << "  kineticEnergy = " << d_.kineticEnergy
+      << "  maxDivergence = " << d_.maxDivergence;
+    return o.str();
+}
+
+// The physical fields of the last sample.
+const Field<double>* LbmSolver::field(std::string_view name) const {
+    if (name == "U") return &output_->U();
+    if (name == "rho") return &output_->rho();
+    return nullptr;
+}
+
+std::optional<Vec3> LbmSolver::obstacleForce() const {
+    if (!obstacles_) return std::nullopt;
+    return output_->obstacleForce();
+}
+
+std::string LbmSolver::closing(std::int64_t steps, double seconds) const {
+    const std::int64_t cells = case_.grid().cellCount();
+    std::ostringstream o;
+    o << "Throughput: " << steps << " steps of " << cells << " cells in " << seconds << " s = "
+      << (seconds > 0 ? double(steps) * double(cells) / seconds / 1e6 : 0.0)
+      << " MLUPS (writes and diagnostics included";
+    if (comm_.isParallel()) o << "; all cells of " << comm_.size() << " ranks";
+    o << ")";
+    return o.str();
+}
+
+} // namespace fieldkit::lbm3d

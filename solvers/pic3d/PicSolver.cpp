@@ -1,0 +1,144 @@
+#include "PicSolver.hpp"
+
+#include <sstream>
+
+#include "PicFiles.hpp"
+#include "PicSteps.hpp"
+#include "core/Error.hpp"
+#include "particles/Kernels.hpp"
+#include "run/Health.hpp"
+
+namespace fieldkit::pic3d {
+
+namespace {
+
+std::unique_ptr<Spectral> makeSpectral(const Case& c, const parallel::SlabDecomposition& slabs,
+                                       const parallel::Communicator& comm) {
+    const FftPlanner planner = c.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate;
+    if (c.grid().fullyPeriodic())
+        return std::make_unique<Spectral>(slabs, comm, planner, c.fftwWisdomFile());
+    if (c.physics().nu > 0)
+        throw InputError(
+            (c.dir() / "constant/physicalProperties").string() +
+            ": key 'nu': expected 0 on a box with walls (viscosity is the spectral factor)");
+    return nullptr;
+}
+
+} // namespace
+
+PicSolver::PicSolver(const Case& c, const Settings& settings,
+                     const parallel::SlabDecomposition& slabs, SolverRun& run, Log& log)
+    : case_(c), settings_(settings), run_(run), comm_(run.communicator()), slabs_(slabs),
+      spectral_(makeSpectral(c, slabs_, comm_)),
+      s_(slabs_.localGrid(), comm_.isParallel() ? transferGhostPlanes : 0) {
+    const Grid& grid = c.grid();
+    const Start start = readStartTime(c, settings_, run.start(), s_, slabs_, comm_);
+    run.startClock(start.time, start.step);
+    const std::int64_t particles = comm_.sum(std::int64_t(s_.particles.size()));
+    log.info("Starting from time " + run.start().name + " with " + std::to_string(particles) +
+             " particles" + (start.seeded ? " seeded from U" : "") + "; transfer " +
+             std::string(toString(settings_.transfer)) + ", kernel " +
+             std::string(toString(settings_.kernel)));
+    if (c.physics().g.squaredNorm() > 0 && settings_.projection != Projection::none)
+        log.info("Note: on the periodic box the body force g only accelerates the mean flow "
+                 "(METHODS 3)");
+    if (!c.control().maxCo) {
+        const double co = courantNumber(s_, grid, c.control().deltaT, comm_);
+        if (co > 1)
+            throw c.controlDict().error("deltaT", "a step with Courant number <= 1; it gives " +
+                                                      std::to_string(co) +
+                                                      " on the fastest particle");
+        log.info("Fixed deltaT: writes happen at the step nearest each write time");
+    }
+    log.info("");
+
+    const auto csvPath = c.postProcessing() / "diagnostics.csv";
+    if (comm_.isRoot())
+        csv_ = std::make_unique<DiagnosticsCsv>(csvPath, grid, false,
+                                                std::vector<std::string>{"dissipationFromEnergy"});
+    if (run.restarted()) energyRate_.restoreFromCsv(csvPath, comm_);
+    d_ = diagnostics();
+    initialEnergy_ = d_.kineticEnergy;
+    if (!run.restarted()) writeRow(d_);
+}
+
+std::optional<double> PicSolver::maxDeltaT() {
+    return courantDeltaT(s_, case_.grid(), case_.control().maxCo, comm_);
+}
+
+void PicSolver::step(double dt) {
+    courant_ = courantNumber(s_, case_.grid(), dt, comm_);
+    // On slabs the ghost planes serve a Courant number up to 1 (advectionGhostPlanes).
+    if (comm_.isParallel() && courant_ > 1)
+        throw case_.controlDict().error(
+            case_.control().maxCo ? "maxCo" : "deltaT",
+            "a step with Courant number <= 1 with -parallel (the ghost planes of a slab "
+            "serve particles moving up to one cell per step); it gives " +
+                std::to_string(courant_));
+    const PhysicalProperties& physics = case_.physics();
+    StageTimes& t = stages();
+    t.time("advect", [&] { advectParticles(s_, settings_, dt, slabs_, comm_); });
+    t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
+    t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), dt); });
+    t.time("projection",
+           [&] { projectVelocity(s_, settings_, spectral_.get(), physics.rho, dt); });
+    t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
+}
+
+// METHODS §6 from the particles (the ranks' partial sums combined under -parallel).
+Diagnostics PicSolver::diagnostics() const {
+    DiagnosticsInput in;
+    in.grid = &case_.grid();
+    in.U = &s_.gridVelocity;
+    in.rho0 = case_.physics().rho;
+    in.nu = case_.physics().nu;
+    in.particles = &s_.particles;
+    in.spectral = spectral_.get();
+    const KernelType kernel = settings_.kernel;
+    const Grid& g = case_.grid();
+    if (settings_.transfer == TransferScheme::apic)
+        in.inertia = [kernel, &g](const Vec3& x) { return kernelInertia(kernel, g, x); };
+    return computeDiagnostics(in, slabs_, comm_);
+}
+
+void PicSolver::writeRow(const Diagnostics& row) {
+    const double rate = energyRate_.add(run_.clock().time(), row.kineticEnergy);
+    if (csv_) csv_->write(run_.clock().time(), row, {rate});
+}
+
+void PicSolver::sample() {
+    d_ = diagnostics();
+    HealthRules rules;
+    if (initialEnergy_ > 0) {
+        rules.maxKineticEnergy = 100 * initialEnergy_;
+        rules.energyLimit = "100 times its initial " + std::to_string(initialEnergy_);
+    }
+    checkHealthy(d_, rules,
+                 "step " + std::to_string(run_.clock().step()) + " (Courant number " +
+                     std::to_string(courant_) + ")",
+                 "; the time step is likely too large: reduce deltaT or maxCo");
+    writeRow(d_);
+}
+
+void PicSolver::flush() {
+    if (csv_) csv_->flush();
+}
+
+void PicSolver::write(const std::filesystem::path& dir, const io::FileMeta& meta) {
+    writeTimeFiles(dir, meta, case_, s_, comm_);
+}
+
+std::string PicSolver::summary(double dt) const {
+    std::ostringstream o;
+    o << "deltaT = " << dt << "  Courant max = " << courant_
+      << "  kineticEnergy = " << d_.kineticEnergy << "  maxDivergence = " << d_.maxDivergence;
+    return o.str();
+}
+
+const Field<double>* PicSolver::field(std::string_view name) const {
+    if (name == "U") return &s_.gridVelocity;
+    if (name == "p") return &s_.pressure;
+    return nullptr;
+}
+
+} // namespace fieldkit::pic3d
