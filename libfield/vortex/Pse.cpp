@@ -129,7 +129,7 @@ void addPseRateOnSlab(const PointArrays& x, const PointArrays& alpha, const Grid
     }
     const std::int64_t farOnAll = comm.sum(std::int64_t(far));
     if (farOnAll > 0)
-        throw RunError("vortex3d -parallel: " + std::to_string(farOnAll) +
+        throw RunError("with -parallel, " + std::to_string(farOnAll) +
                        " particles moved more than " + std::to_string(int(pseMargin)) +
                        " cells beyond their slab within a step (PSE halo); reduce maxCo or "
                        "deltaT (Courant number <= 1)");

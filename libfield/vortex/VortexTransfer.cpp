@@ -56,7 +56,7 @@ void requireSlab(const Field<double>& f, int components, const char* what) {
 
 void requireInside(int outside, int ghosts) {
     if (outside > 0)
-        throw RunError("vortex3d -parallel: " + std::to_string(outside) +
+        throw RunError("with -parallel, " + std::to_string(outside) +
                        " points' kernel footprints reach beyond the " + std::to_string(ghosts) +
                        " ghost planes of a slab; reduce maxCo or deltaT (Courant number <= 1)");
 }
@@ -238,7 +238,7 @@ void spreadVorticity(const ParticleSet& p, const parallel::SlabDecomposition& sl
     const bool inside = spreadOrCopy(p, spread);
     // Every rank takes part in the exchange, whichever path it took above.
     if (!comm.allTrue(inside))
-        throw RunError("vortex3d -parallel: a point's kernel footprint reaches beyond the " +
+        throw RunError("with -parallel, a point's kernel footprint reaches beyond the " +
                        std::to_string(ghosts) +
                        " ghost planes of a slab; reduce maxCo or deltaT (Courant number <= 1)");
     parallel::addGhostsToOwners(spread, slabs, comm);
