@@ -88,8 +88,8 @@ void BM_VicStep(benchmark::State& state) {
     // stages after the first: one solve each; the remesh: a projection and a solve
     const int stages = butcherTableau(settings.timeScheme).stages;
     report(state,
-           (stages - 1) * Spectral::transformsVelocityFromVorticity +
-               Spectral::transformsProject + Spectral::transformsVelocityFromVorticity,
+           (stages - 1) * Spectral::transformsVelocityFromVorticity + Spectral::transformsProject +
+               Spectral::transformsVelocityFromVorticity,
            perTransform);
 }
 
@@ -105,8 +105,7 @@ void BM_CovectorStep(benchmark::State& state) {
     covectorDerived(s, sp);
     const double perTransform = transformSeconds(g);
     for (auto _ : state) covectorStep(s, sp, settings, 1e-3, 0.02);
-    report(state, Spectral::transformsProject + Spectral::transformsGradient,
-           perTransform);
+    report(state, Spectral::transformsProject + Spectral::transformsGradient, perTransform);
 }
 
 // The cell-centre shortcut of vortex/VortexTransfer.hpp against the kernel path it replaces:

@@ -61,8 +61,8 @@ void scatterParticles(const ParticleSet& p, const SlabPlan& plan, int slab, cons
 }
 
 template <class K, bool Affine, bool Window, class Value>
-void scatterAll(const ParticleSet& p, const StencilGrid& g, const NodeNumbering& number,
-                Node4* acc, const Value& valueOf) {
+void scatterAll(const ParticleSet& p, const StencilGrid& g, const NodeNumbering& number, Node4* acc,
+                const Value& valueOf) {
     const SlabPlan plan = planSlabs(p, g);
     for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1)

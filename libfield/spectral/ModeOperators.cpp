@@ -175,8 +175,7 @@ void Spectral::project(VectorField& u, Derivative d) {
     for (int c = 0; c < 3; ++c) s.inverse(s.spec[c].get(), u, c);
 }
 
-void Spectral::project(VectorField& u, ScalarField& pressure, double rho, double dt,
-                       Derivative d) {
+void Spectral::project(VectorField& u, ScalarField& pressure, double rho, double dt, Derivative d) {
     auto& s = *state_;
     s.check(u, 3, "u");
     s.check(pressure, 1, "pressure");

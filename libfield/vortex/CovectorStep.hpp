@@ -13,8 +13,8 @@
 // 5. uⁿ⁺¹ = P u*, dealiased and multiplied by the exact viscous factor exp(−ν k² Δt), its mean
 //    set to the case's mean flow; then ∇uⁿ⁺¹ and ωⁿ⁺¹ = ∇ × uⁿ⁺¹ by FFT.
 #include "core/Field.hpp"
-#include "vortex/VortexSettings.hpp"
 #include "spectral/Spectral.hpp"
+#include "vortex/VortexSettings.hpp"
 
 namespace fieldkit::vortex {
 

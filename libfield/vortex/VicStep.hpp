@@ -18,8 +18,8 @@
 // particles of the other ranks within its reach too (addPseRateOnSlab's halo).
 #include "core/Field.hpp"
 #include "core/ParticleSet.hpp"
-#include "vortex/VortexSettings.hpp"
 #include "spectral/Spectral.hpp"
+#include "vortex/VortexSettings.hpp"
 
 namespace fieldkit::vortex {
 

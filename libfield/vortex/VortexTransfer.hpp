@@ -13,8 +13,8 @@
 #include "core/ParticleSet.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/SlabDecomposition.hpp"
-#include "vortex/InterpolationKernels.hpp"
 #include "spectral/Spectral.hpp"
+#include "vortex/InterpolationKernels.hpp"
 
 namespace fieldkit::vortex {
 

@@ -7,8 +7,8 @@
 #include <variant>
 
 #include "core/Loop.hpp"
-#include "io/FiniteCheck.hpp"
 #include "io/FieldFile.hpp"
+#include "io/FiniteCheck.hpp"
 
 namespace fieldkit::lbm3d {
 

@@ -39,10 +39,10 @@ private:
     const Setup* setup_;
     const parallel::SlabDecomposition* slabs_;
     parallel::Communicator comm_;
-    std::unique_ptr<Spectral> spectral_; // curl on a fully periodic box
-    std::unique_ptr<DiagnosticsCsv> diagnostics_;       // rank 0's
-    std::unique_ptr<io::CsvWriter> forces_;             // rank 0's
-    EnergyRate energyRate_; // dissipationFromEnergy, −dE/dt (METHODS §6)
+    std::unique_ptr<Spectral> spectral_;          // curl on a fully periodic box
+    std::unique_ptr<DiagnosticsCsv> diagnostics_; // rank 0's
+    std::unique_ptr<io::CsvWriter> forces_;       // rank 0's
+    EnergyRate energyRate_;                       // dissipationFromEnergy, −dE/dt (METHODS §6)
     ScalarField rho_;
     VectorField U_;
     Vec3 force_ = Vec3::Zero();

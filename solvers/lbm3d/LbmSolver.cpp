@@ -97,8 +97,8 @@ std::optional<Vec3> LbmSolver::obstacleForce() const {
 std::string LbmSolver::closing(std::int64_t steps, double seconds) const {
     const std::int64_t cells = case_.grid().cellCount();
     std::ostringstream o;
-    o << "Throughput: " << steps << " steps of " << cells << " cells in " << seconds << " s = "
-      << (seconds > 0 ? double(steps) * double(cells) / seconds / 1e6 : 0.0)
+    o << "Throughput: " << steps << " steps of " << cells << " cells in " << seconds
+      << " s = " << (seconds > 0 ? double(steps) * double(cells) / seconds / 1e6 : 0.0)
       << " MLUPS (writes and diagnostics included";
     if (comm_.isParallel()) o << "; all cells of " << comm_.size() << " ranks";
     o << ")";

@@ -1,8 +1,8 @@
 #include "PicFiles.hpp"
 
 #include "core/Error.hpp"
-#include "io/FiniteCheck.hpp"
 #include "io/FieldFile.hpp"
+#include "io/FiniteCheck.hpp"
 #include "io/ParticleFile.hpp"
 #include "parallel/Halo.hpp"
 #include "particles/Interpolation.hpp"

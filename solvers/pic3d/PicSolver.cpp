@@ -80,8 +80,7 @@ void PicSolver::step(double dt) {
     t.time("advect", [&] { advectParticles(s_, settings_, dt, slabs_, comm_); });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), dt); });
-    t.time("projection",
-           [&] { projectVelocity(s_, settings_, spectral_.get(), physics.rho, dt); });
+    t.time("projection", [&] { projectVelocity(s_, settings_, spectral_.get(), physics.rho, dt); });
     t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
 }
 

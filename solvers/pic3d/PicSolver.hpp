@@ -43,11 +43,11 @@ private:
     SolverRun& run_;
     const parallel::Communicator& comm_;
     const parallel::SlabDecomposition& slabs_; // serially the whole grid
-    std::unique_ptr<Spectral> spectral_; // on a periodic box; null with walls
+    std::unique_ptr<Spectral> spectral_;       // on a periodic box; null with walls
     State s_;
     std::unique_ptr<DiagnosticsCsv> csv_; // rank 0's
-    EnergyRate energyRate_;                 // −dE/dt from the rows so far (METHODS §6)
-    Diagnostics d_;                         // the last row
+    EnergyRate energyRate_;               // −dE/dt from the rows so far (METHODS §6)
+    Diagnostics d_;                       // the last row
     double initialEnergy_ = 0;
     double courant_ = 0; // of the last step
 };

@@ -48,11 +48,10 @@ VortexSolver::VortexSolver(const Case& c, const Settings& settings,
             throw c.controlDict().error("deltaT", "a step with Courant number <= 1; it gives " +
                                                       std::to_string(dt * initial.maxSpeedOverDx));
         if (dt * initial.maxGradient > settings_.lagrangianCfl)
-            throw c.controlDict().error("deltaT",
-                                        "deltaT max|grad u| <= lagrangianCfl = " +
-                                            std::to_string(settings_.lagrangianCfl) +
-                                            "; it gives " +
-                                            std::to_string(dt * initial.maxGradient));
+            throw c.controlDict().error(
+                "deltaT",
+                "deltaT max|grad u| <= lagrangianCfl = " + std::to_string(settings_.lagrangianCfl) +
+                    "; it gives " + std::to_string(dt * initial.maxGradient));
     }
     log.info("");
 
