@@ -41,6 +41,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(libfield)
+add_subdirectory(applications)
 add_subdirectory(solvers)
 add_subdirectory(utilities)
 add_subdirectory(tests)

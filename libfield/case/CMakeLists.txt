@@ -1,2 +1,2 @@
-target_sources(field PRIVATE Case.cpp CommandLine.cpp Dictionary.cpp Lbm3dDict.cpp Pic3dDict.cpp
-                             TimeSelection.cpp Vortex3dDict.cpp)
+target_sources(field PRIVATE Case.cpp CommandLine.cpp Dictionary.cpp
+                             TimeSelection.cpp)

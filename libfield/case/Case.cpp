@@ -4,10 +4,11 @@
 
 namespace fieldkit {
 
-DictionarySchema controlDictSchema() {
+DictionarySchema controlDictSchema(const std::vector<std::string>& applications) {
+    if (applications.empty())
+        throw std::logic_error("controlDictSchema: no solvers (applications/Registry.hpp)");
     DictionarySchema s("controlDict", "system/controlDict", "time control");
-    s.choice("application", {"pic3d", "lbm3d", "vortex3d"}, "",
-             "the solver the case is set up for");
+    s.choice("application", applications, "", "the solver the case is set up for");
     s.choice("startFrom", {"startTime", "latestTime"}, "startTime", "where a run starts");
     s.optional<double>("startTime", 0.0, "the start time (its directory holds the initial state)");
     s.required<double>("endTime", "the time the run stops");
@@ -64,7 +65,7 @@ Case::Case(const CommandLine& commandLine, const std::string& application)
     if (!std::filesystem::is_directory(dir_))
         throw InputError(dir_.string() +
                          ": no such case directory; expected a directory with system/controlDict");
-    controlDict_ = read(controlDictSchema());
+    controlDict_ = read(controlDictSchema(commandLine.applications));
     meshDict_ = read(meshDictSchema());
     const Dictionary physical = read(physicalPropertiesSchema(), true);
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "case/CommandLine.hpp"
 #include "case/Dictionary.hpp"
@@ -29,13 +30,15 @@ struct PhysicalProperties {
     Vec3 g = Vec3::Zero();
 };
 
-DictionarySchema controlDictSchema();
+// applications: the solvers controlDict.application may name (the registry's, applications/).
+DictionarySchema controlDictSchema(const std::vector<std::string>& applications);
 DictionarySchema meshDictSchema();
 DictionarySchema physicalPropertiesSchema();
 
 class Case {
 public:
-    // Reads controlDict, meshDict and physicalProperties with the command line's overrides.
+    // Reads controlDict, meshDict and physicalProperties with the command line's overrides;
+    // controlDict.application is one of commandLine.applications.
     // application: the binary reading the case; a case set up for another solver is an error
     // (unless --controlDict.application says otherwise). Empty for utilities serving any solver.
     Case(const CommandLine& commandLine, const std::string& application = {});

@@ -109,6 +109,7 @@ CommandLine parseCommandLine(int argc, const char* const argv[], const Applicati
         std::exit(0);
     }
     cl.parallel = cl.options.count("parallel") > 0;
+    cl.applications = app.applications;
     if (cl.options.count("case")) cl.caseDir = cl.options["case"].as<std::string>();
     return cl;
 }

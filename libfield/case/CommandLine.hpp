@@ -19,6 +19,8 @@ struct Application {
         dictionaries; // the dictionaries it reads, for -help and overrides
     boost::program_options::options_description options{"Options"}; // its own flags
     bool acceptsParallel = false; // -parallel: a run on the ranks of mpirun (solvers only)
+    // The solvers controlDict.application may name (applications/Registry.hpp's list).
+    std::vector<std::string> applications;
 };
 
 struct CommandLine {
@@ -27,6 +29,7 @@ struct CommandLine {
     boost::program_options::variables_map options;
     std::string invocation; // the command as typed, for the log header
     bool parallel = false;  // -parallel given (only where Application::acceptsParallel)
+    std::vector<std::string> applications; // Application::applications
 
     const Overrides& overridesOf(const std::string& dictionary) const;
     bool has(const std::string& option) const { return options.count(option) > 0; }

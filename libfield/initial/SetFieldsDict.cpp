@@ -161,7 +161,7 @@ DictionarySchema setFieldsDictSchema(const std::vector<std::string>& rings,
                        positive());
     s.optional<int>("initial.seed", 1, "randomSolenoidal: random seed", atLeast(0));
     s.optional<bool>("initial.seedParticles", true,
-                     "pic3d: seed particles everywhere unless a region says otherwise");
+                     "particle solvers: seed particles everywhere unless a region says otherwise");
     for (const auto& name : rings) {
         const std::string r = "ring." + name + ".";
         s.optionalNoDefault<double>(r + "radius", "ring radius R (default: smallest edge / 8)",
@@ -184,8 +184,10 @@ DictionarySchema setFieldsDictSchema(const std::vector<std::string>& rings,
         s.optionalNoDefault<double>(r + "length", "cylinder: length (infinite when absent)",
                                     positive());
         s.optionalNoDefault<Vec3>(r + "U", "velocity inside the region");
-        s.optionalNoDefault<bool>(r + "solid", "lbm3d: obstacle cells inside the region");
-        s.optionalNoDefault<bool>(r + "seedParticles", "pic3d: seed particles inside the region");
+        s.optionalNoDefault<bool>(r + "solid",
+                                  "obstacle cells inside the region (solvers with obstacles)");
+        s.optionalNoDefault<bool>(r + "seedParticles",
+                                  "particle solvers: seed particles inside the region");
     }
     return s;
 }
@@ -220,21 +222,6 @@ SetFieldsDict readSetFieldsDict(const Case& c) {
             spec.initial.type == InitialType::randomSolenoidal)
             throw d.error("initial.type", *need + " in system/meshDict");
         throw c.meshDict().error("length", *need + " for setFieldsDict type = " + type);
-    }
-    const std::string& app = c.control().application;
-    for (const auto& r : spec.regions) {
-        if (r.solid && app != "lbm3d")
-            out.warnings.push_back("[region." + r.name + "] solid is for lbm3d; ignored for " +
-                                   app);
-        if (r.seedParticles && app != "pic3d")
-            out.warnings.push_back("[region." + r.name +
-                                   "] seedParticles is for pic3d; ignored "
-                                   "for " +
-                                   app);
-        if (!r.U && !r.solid && !r.seedParticles)
-            out.warnings.push_back("[region." + r.name +
-                                   "] sets neither U, solid nor "
-                                   "seedParticles");
     }
     return out;
 }

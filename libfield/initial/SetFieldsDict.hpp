@@ -16,7 +16,7 @@
 //   k0 = 4                  randomSolenoidal: spectrum peak in units of 2π/L (largest edge)
 //   energy = 0.5            randomSolenoidal: ½⟨|u|²⟩
 //   seed = 1                randomSolenoidal: the random seed
-//   seedParticles = true    pic3d: seed particles everywhere unless a region says otherwise
+//   seedParticles = true    seed particles everywhere unless a region says otherwise
 //
 //   [ring.NAME]             vortexRing: one section per ring (several: leapfrogging)
 //   radius = (smallest box edge / 8), delta = (radius / 4): the Gaussian core
@@ -29,8 +29,11 @@
 //   centre, radius          sphere; cylinder: its mid-point and radius
 //   axis, length            cylinder: its direction; infinite along it without length
 //   U = ...                 the velocity inside
-//   solid = true|false      lbm3d: obstacle cells (U = 0 there)
-//   seedParticles = true|false   pic3d: whether particles are seeded inside
+//   solid = true|false      obstacle cells (U = 0 there)
+//   seedParticles = true|false   whether particles are seeded inside
+//
+// Which solver reads solid and seedParticles is its case library's to say (applications/);
+// setFields warns where the case's application reads neither.
 //
 // Every key of [initial] but type is optional; a key that belongs to another type, or to
 // another shape, is an error naming the file and key, as are unknown keys and sections.

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "case/SolverDictionaries.hpp"
+#include "applications/lbm3d/Lbm3dCase.hpp"
 
 namespace fieldkit::lbm3d {
 

@@ -9,8 +9,9 @@
 
 #include "LbmSetup.hpp"
 #include "LbmSolver.hpp"
+#include "applications/Registry.hpp"
+#include "applications/lbm3d/Lbm3dCase.hpp"
 #include "case/CommandLine.hpp"
-#include "case/SolverDictionaries.hpp"
 #include "parallel/RankMain.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "run/Main.hpp"
@@ -24,12 +25,10 @@ using namespace fieldkit::lbm3d;
 namespace {
 
 Application lbm3dApplication() {
-    Application app;
-    app.name = "lbm3d";
-    app.synopsis = "Lattice Boltzmann flow (D3Q19/D3Q27; BGK, TRT, regularized, collisionless) "
-                   "with walls, lids, inlets, outlets, obstacles and body forces.";
-    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
-                        lbm3dDictSchema()};
+    Application app = caseApplication(
+        "lbm3d", "Lattice Boltzmann flow (D3Q19/D3Q27; BGK, TRT, regularized, collisionless) "
+                 "with walls, lids, inlets, outlets, obstacles and body forces.");
+    app.dictionaries.push_back(lbm3dDictSchema());
     app.acceptsParallel = true;
     return app;
 }

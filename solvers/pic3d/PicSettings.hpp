@@ -2,8 +2,8 @@
 // system/pic3dDict: the transfer scheme, kernel, seeding, advection and projection of pic3d.
 #include <cstdint>
 
+#include "applications/pic3d/Pic3dCase.hpp"
 #include "case/Case.hpp"
-#include "case/SolverDictionaries.hpp"
 #include "particles/Interpolation.hpp"
 #include "particles/Kernels.hpp"
 #include "particles/Transfer.hpp"

@@ -7,6 +7,7 @@
 
 #include "PicSettings.hpp"
 #include "PicSolver.hpp"
+#include "applications/Registry.hpp"
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
 #include "parallel/RankMain.hpp"
@@ -22,12 +23,10 @@ using namespace fieldkit::pic3d;
 namespace {
 
 Application pic3dApplication() {
-    Application app;
-    app.name = "pic3d";
-    app.synopsis =
-        "PIC, FLIP, PIC/FLIP blend and APIC fluid with FFT pressure projection on a periodic box.";
-    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
-                        pic3dDictSchema()};
+    Application app = caseApplication(
+        "pic3d",
+        "PIC, FLIP, PIC/FLIP blend and APIC fluid with FFT pressure projection on a periodic box.");
+    app.dictionaries.push_back(pic3dDictSchema());
     app.acceptsParallel = true;
     return app;
 }

@@ -1,6 +1,6 @@
 #include "VortexSolverSettings.hpp"
 
-#include "case/SolverDictionaries.hpp"
+#include "applications/vortex3d/Vortex3dCase.hpp"
 
 namespace fieldkit::vortex3d {
 

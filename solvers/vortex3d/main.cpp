@@ -9,9 +9,10 @@
 
 #include "VortexSolver.hpp"
 #include "VortexSolverSettings.hpp"
+#include "applications/Registry.hpp"
+#include "applications/vortex3d/Vortex3dCase.hpp"
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
-#include "case/SolverDictionaries.hpp"
 #include "parallel/RankMain.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "run/Main.hpp"
@@ -26,12 +27,10 @@ using namespace fieldkit::vortex3d;
 namespace {
 
 Application vortex3dApplication() {
-    Application app;
-    app.name = "vortex3d";
-    app.synopsis = "Vortex-in-cell and covector (impulse) fluid, velocity from vorticity by FFT, "
-                   "on a periodic box.";
-    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
-                        vortex3dDictSchema()};
+    Application app = caseApplication(
+        "vortex3d", "Vortex-in-cell and covector (impulse) fluid, velocity from vorticity by FFT, "
+                    "on a periodic box.");
+    app.dictionaries.push_back(vortex3dDictSchema());
     app.acceptsParallel = true;
     return app;
 }

@@ -25,7 +25,8 @@ const std::filesystem::path& caseDir() {
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const fieldkit::DictionarySchema schema = fieldkit::controlDictSchema();
+    static const fieldkit::DictionarySchema schema =
+        fieldkit::controlDictSchema({"pic3d", "lbm3d", "vortex3d"});
     {
         std::ofstream out(caseDir() / "system/controlDict", std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char*>(data), std::streamsize(size));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "TempDir.hpp"
+#include "applications/Registry.hpp"
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
 
@@ -13,10 +14,7 @@ using fieldkit::test::writeText;
 namespace {
 
 Application testApp() {
-    Application app;
-    app.name = "pic3d";
-    app.synopsis = "test";
-    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema()};
+    Application app = caseApplication("pic3d", "test");
     app.options.add_options()("latestTime", "only the latest time");
     return app;
 }

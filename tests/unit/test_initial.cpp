@@ -8,6 +8,10 @@
 #include <numbers>
 
 #include "TempDir.hpp"
+#include "applications/Registry.hpp"
+#include "applications/lbm3d/Lbm3dCase.hpp"
+#include "applications/pic3d/Pic3dCase.hpp"
+#include "applications/vortex3d/Vortex3dCase.hpp"
 #include "case/Case.hpp"
 #include "core/Loop.hpp"
 #include "diagnostics/Diagnostics.hpp"
@@ -378,7 +382,7 @@ TEST(StartState, Vortex3dHasCurlOmegaAndOneParticlePerCellCarryingOmegaDV) {
     SetFieldsSpec spec;
     spec.initial = condition(InitialType::taylorGreen3D);
     const double rho = 2;
-    const StartState st = makeStartState(spec, g, "vortex3d", rho, {}, &s);
+    const StartState st = vortex3dStartState(spec, g, rho, &s);
     ASSERT_TRUE(st.omega && st.particles && !st.solid);
     EXPECT_NEAR(enstrophyOf(*st.omega), 3.0 / 8, roundOff);
     ASSERT_EQ(st.particles->size(), std::size_t(g.cellCount()));
@@ -408,7 +412,7 @@ TEST(StartState, Lbm3dHasZeroVelocityInsideSolidsOnAWalledBox) {
     ball.radius = 0.25;
     ball.solid = true;
     spec.regions = {ball};
-    const StartState st = makeStartState(spec, g, "lbm3d", 1, {}, nullptr);
+    const StartState st = lbm3dStartState(spec, g, 1, nullptr);
     ASSERT_TRUE(st.solid && !st.particles && !st.omega);
     int solidCells = 0;
     loopSerial(g.global(), [&](int i, int j, int k) {
@@ -440,7 +444,7 @@ TEST(StartState, Pic3dBlobSeedsOnlyInsideWithTheAnalyticVelocityAtEachParticle) 
     spec.regions = {blob, lid};
     ParticleSeeding seeding;
     seeding.particlesPerCell = 8;
-    const StartState st = makeStartState(spec, g, "pic3d", 1, seeding, &s);
+    const StartState st = pic3dStartState(spec, g, 1, seeding, &s);
     ASSERT_TRUE(st.particles && !st.omega && !st.solid);
     EXPECT_FALSE(st.particles->hasAffine()); // pic3d makes C from one G2P
     EXPECT_FALSE(st.particleVelocityInterpolated);
@@ -470,7 +474,7 @@ TEST(StartState, Pic3dVortexRingInterpolatesTheGridVelocity) {
     spec.initial.rings = {ring};
     ParticleSeeding seeding;
     seeding.particlesPerCell = 1;
-    const StartState st = makeStartState(spec, g, "pic3d", 1, seeding, &s);
+    const StartState st = pic3dStartState(spec, g, 1, seeding, &s);
     EXPECT_TRUE(st.particleVelocityInterpolated);
     EXPECT_EQ(st.pressure, PressureKind::poisson);
     ASSERT_EQ(st.particles->size(), std::size_t(g.cellCount()));
@@ -492,6 +496,7 @@ TEST(SetFieldsDict, RingDefaultsFollowTheBoxAndRegionsKeepFileOrder) {
                     "shape = box\nmin = 0 0 0\nmax = 1 1 1\nseedParticles = false\n");
     CommandLine cl;
     cl.caseDir = dir.path;
+    cl.applications = applicationNames();
     const Case c(cl);
     const SetFieldsDict d = readSetFieldsDict(c);
     const auto& rings = d.spec.initial.rings;
@@ -521,6 +526,7 @@ TEST(SetFieldsDict, RejectsAKeyOfAnotherTypeNamingFileAndKey) {
     test::writeText(dir.path / "system/setFieldsDict", "[initial]\ntype = abc\nU0 = 2\n");
     CommandLine cl;
     cl.caseDir = dir.path;
+    cl.applications = applicationNames();
     const Case c(cl);
     try {
         readSetFieldsDict(c);

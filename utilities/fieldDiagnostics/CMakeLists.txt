@@ -1,2 +1,2 @@
 add_executable(fieldDiagnostics main.cpp)
-target_link_libraries(fieldDiagnostics PRIVATE field)
+target_link_libraries(fieldDiagnostics PRIVATE field applications)

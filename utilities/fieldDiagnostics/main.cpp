@@ -19,8 +19,8 @@
 #include <omp.h>
 #include <optional>
 
+#include "applications/Registry.hpp"
 #include "case/Case.hpp"
-#include "case/SolverDictionaries.hpp"
 #include "case/TimeSelection.hpp"
 #include "io/FieldFile.hpp"
 #include "io/ParticleFile.hpp"
@@ -36,12 +36,12 @@ using namespace fieldkit;
 namespace {
 
 Application fieldDiagnosticsApplication() {
-    Application app;
-    app.name = "fieldDiagnostics";
-    app.synopsis = "The METHODS 6 diagnostics of stored times into "
-                   "postProcessing/fieldDiagnostics.csv, as the solvers compute them.";
-    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
-                        pic3dDictSchema()};
+    Application app =
+        caseApplication("fieldDiagnostics", "The METHODS 6 diagnostics of stored times into "
+                                            "postProcessing/fieldDiagnostics.csv, as the solvers "
+                                            "compute them.");
+    for (const auto& a : solverApplications())
+        if (a.affineKernel) app.dictionaries.push_back(a.dictionary());
     addTimeSelectionOptions(app);
     return app;
 }
@@ -140,11 +140,16 @@ int main(int argc, char* argv[]) {
         log.header("fieldDiagnostics", commandLine.invocation, c.dir().string(), 1,
                    omp_get_max_threads());
 
+        // The transfer kernel of particles that carry C, from the application's dictionary.
         std::optional<KernelType> kernel;
-        const auto pic3dKernel = [&] {
-            if (!kernel)
-                kernel =
-                    kernelTypeFromName(c.read(pic3dDictSchema(), true).get<std::string>("kernel"));
+        const auto affineKernel = [&] {
+            if (!kernel) {
+                const SolverApplication& app = applicationOf(c);
+                if (!app.affineKernel)
+                    throw InputError(c.dir().string() + ": particles.h5 carries C, which " +
+                                     app.name + " (controlDict.application) does not make");
+                kernel = app.affineKernel(c);
+            }
             return *kernel;
         };
         std::unique_ptr<Spectral> spectral;
@@ -154,7 +159,7 @@ int main(int argc, char* argv[]) {
 
         std::vector<Sample> samples;
         for (const auto& t : times) {
-            Sample s = sampleOf(c, t, spectral.get(), pic3dKernel);
+            Sample s = sampleOf(c, t, spectral.get(), affineKernel);
             // A time without omega among times with it: no value for its column.
             if (withOmega && !s.diagnostics.maxDivergenceOmega)
                 s.diagnostics.maxDivergenceOmega = std::numeric_limits<double>::quiet_NaN();

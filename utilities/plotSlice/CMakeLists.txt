@@ -1,2 +1,2 @@
 add_executable(plotSlice main.cpp)
-target_link_libraries(plotSlice PRIVATE field)
+target_link_libraries(plotSlice PRIVATE field applications)

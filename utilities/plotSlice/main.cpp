@@ -15,6 +15,7 @@
 #include <optional>
 #include <sstream>
 
+#include "applications/Registry.hpp"
 #include "case/Case.hpp"
 #include "case/TimeSelection.hpp"
 #include "io/FieldFile.hpp"
@@ -29,10 +30,8 @@ using namespace fieldkit;
 namespace {
 
 Application plotSliceApplication() {
-    Application app;
-    app.name = "plotSlice";
-    app.synopsis = "A PNG heat map of one plane of a grid field (gnuplot).";
-    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema()};
+    Application app =
+        caseApplication("plotSlice", "A PNG heat map of one plane of a grid field (gnuplot).");
     app.options.add_options()("field", po::value<std::string>()->value_name("NAME"),
                               "the field to plot, e.g. U (required)")(
         "component", po::value<std::string>()->value_name("x|y|z|magnitude|N"),

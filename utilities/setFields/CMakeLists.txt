@@ -1,2 +1,2 @@
 add_executable(setFields main.cpp)
-target_link_libraries(setFields PRIVATE field)
+target_link_libraries(setFields PRIVATE field applications)

@@ -8,9 +8,9 @@
 #include <omp.h>
 #include <sstream>
 
+#include "applications/Registry.hpp"
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
-#include "case/SolverDictionaries.hpp"
 #include "diagnostics/Diagnostics.hpp"
 #include "initial/SetFieldsDict.hpp"
 #include "initial/StartState.hpp"
@@ -18,7 +18,6 @@
 #include "io/ParticleFile.hpp"
 #include "io/TimeDirectories.hpp"
 #include "output/XdmfIndex.hpp"
-#include "particles/Seeding.hpp"
 #include "run/Log.hpp"
 #include "run/Main.hpp"
 #include "spectral/Spectral.hpp"
@@ -28,32 +27,19 @@ using namespace fieldkit;
 namespace {
 
 Application setFieldsApplication() {
-    Application app;
-    app.name = "setFields";
-    app.synopsis =
+    Application app = caseApplication(
+        "setFields",
         "Writes the start time directory from system/setFieldsDict for the solver that\n"
         "controlDict.application names: U and p; omega and vortex particles (vortex3d); the\n"
         "solid mask and its signed distance solidDistance (lbm3d); particles seeded as\n"
         "system/pic3dDict says (pic3d). An existing start directory is replaced whole.\n"
         "setFieldsDict sections: [initial] (type and its keys), [ring.NAME] per vortex ring\n"
         "(type = vortexRing), [region.NAME] (box, sphere, cylinder: U, solid, seedParticles\n"
-        "inside), NAME any word; keys of another type or shape are errors.";
-    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema(),
-                        setFieldsDictSchema(), pic3dDictSchema()};
+        "inside), NAME any word; keys of another type or shape are errors.");
+    app.dictionaries.push_back(setFieldsDictSchema());
+    for (const auto& a : solverApplications())
+        if (a.startStateReadsDictionary) app.dictionaries.push_back(a.dictionary());
     return app;
-}
-
-ParticleSeeding readSeeding(const Case& c) {
-    ParticleSeeding s;
-    if (c.control().application != "pic3d") return s;
-    const Dictionary d = c.read(pic3dDictSchema(), true);
-    s.particlesPerCell = d.get<int>("particlesPerCell");
-    if (!seedingLattice(c.grid(), s.particlesPerCell))
-        throw d.error("particlesPerCell",
-                      "a cube number (1, 8, 27, ...), or a square (4, 9, ...) on a 2D grid");
-    s.seed = std::uint64_t(d.get<int>("seed"));
-    s.kernel = *kernelTypeFromName(d.get<std::string>("kernel"));
-    return s;
 }
 
 std::string pressureText(PressureKind kind) {
@@ -107,21 +93,20 @@ int main(int argc, char* argv[]) {
         const CommandLine commandLine = parseCommandLine(argc, argv, setFieldsApplication());
         const Case pcase(commandLine);
         const SetFieldsDict dict = readSetFieldsDict(pcase);
-        const ParticleSeeding seeding = readSeeding(pcase);
         const Grid& grid = pcase.grid();
-        const std::string& application = pcase.control().application;
+        const SolverApplication& application = applicationOf(pcase);
         const InitialType type = dict.spec.initial.type;
 
         Log log(std::cout);
         log.header("setFields", commandLine.invocation, pcase.dir().string(), 1,
                    omp_get_max_threads());
         for (const auto& w : dict.warnings) log.warning(w);
+        for (const auto& w : regionWarnings(application, dict.spec)) log.warning(w);
         io::removeStaleTemporaries(pcase.dir());
 
         std::unique_ptr<Spectral> spectral;
         if (grid.fullyPeriodic()) spectral = std::make_unique<Spectral>(grid, FftPlanner::estimate);
-        const StartState state = makeStartState(dict.spec, grid, application, pcase.physics().rho,
-                                                seeding, spectral.get());
+        const StartState state = application.startState(pcase, dict.spec, spectral.get());
 
         if (state.particles && state.particles->size() == 0)
             throw InputError(dict.file.string() +
@@ -130,7 +115,7 @@ int main(int argc, char* argv[]) {
                              "centre");
         const std::string timeName =
             io::timeName(pcase.control().startTime, pcase.control().timePrecision);
-        log.info("Initial condition " + std::string(toString(type)) + " for " + application +
+        log.info("Initial condition " + std::string(toString(type)) + " for " + application.name +
                  " from " + dict.file.string());
         log.info("Regions: " + std::to_string(dict.spec.regions.size()));
         log.info("Pressure: " + pressureText(state.pressure));
@@ -148,12 +133,8 @@ int main(int argc, char* argv[]) {
         for (const auto& w : written) names += " " + w;
         log.info("Wrote " + timeName + "/fields.h5:" + names);
         if (state.particles)
-            log.info("Wrote " + timeName +
-                     "/particles.h5: " + std::to_string(state.particles->size()) + " particles" +
-                     (application == "vortex3d" ? " at the cell centres, alpha = omega dV"
-                      : state.particleVelocityInterpolated
-                          ? ", velocity interpolated from the grid"
-                          : ", velocity of the condition at each particle"));
+            log.info("Wrote " + timeName + "/particles.h5: " +
+                     std::to_string(state.particles->size()) + " particles" + state.particlesNote);
         log.info("Wrote " + xdmfIndexPath(pcase.dir()).filename().string());
 
         DiagnosticsInput in;
@@ -172,7 +153,7 @@ int main(int argc, char* argv[]) {
         if (spectral)
             out << "\nmaxDivergence (spectral) = " << maxSpectralDivergence(state.U, *spectral);
         out << "\nparticles = " << (state.particles ? state.particles->size() : 0);
-        if (state.particles && application == "pic3d") {
+        if (state.particles && state.particlesAreTheFluid) {
             in.particles = &*state.particles;
             out << " (kineticEnergy " << computeDiagnostics(in).kineticEnergy << ")";
         }

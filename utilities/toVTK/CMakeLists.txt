@@ -1,2 +1,2 @@
 add_executable(toVTK main.cpp)
-target_link_libraries(toVTK PRIVATE field ${VTK_LIBRARIES})
+target_link_libraries(toVTK PRIVATE field applications ${VTK_LIBRARIES})

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "applications/Registry.hpp"
 #include "case/Case.hpp"
 #include "case/TimeSelection.hpp"
 #include "io/FieldFile.hpp"
@@ -31,12 +32,9 @@ using namespace fieldkit;
 namespace {
 
 Application toVTKApplication() {
-    Application app;
-    app.name = "toVTK";
-    app.synopsis =
-        "Time directories as VTK XML ImageData (.vti) and PolyData (.vtp) files in VTK/, "
-        "with the time series VTK/<case>.pvd.";
-    app.dictionaries = {controlDictSchema(), meshDictSchema(), physicalPropertiesSchema()};
+    Application app = caseApplication(
+        "toVTK", "Time directories as VTK XML ImageData (.vti) and PolyData (.vtp) files in VTK/, "
+                 "with the time series VTK/<case>.pvd.");
     addTimeSelectionOptions(app);
     app.options.add_options()("fields", po::value<std::string>()->value_name("\"U p\""),
                               "the grid fields to convert (default: all but component-major "

@@ -1,4 +1,4 @@
-#include "case/SolverDictionaries.hpp"
+#include "Lbm3dCase.hpp"
 
 namespace fieldkit {
 

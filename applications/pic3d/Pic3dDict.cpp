@@ -1,4 +1,4 @@
-#include "case/SolverDictionaries.hpp"
+#include "Pic3dCase.hpp"
 
 namespace fieldkit {
 

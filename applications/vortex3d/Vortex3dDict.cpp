@@ -1,4 +1,4 @@
-#include "case/SolverDictionaries.hpp"
+#include "Vortex3dCase.hpp"
 
 namespace fieldkit {
 
