@@ -118,22 +118,24 @@ public:
         });
     }
 
-    void step() override {
+    void step(const StageRunner& stage) override {
         T* src = current();
         if (!links_.outlets.empty())
-            outletVelocities<L>(src, offset_, links_.outlets, gUsed(), outletVelocity_);
+            stage("boundaries", [&] {
+                outletVelocities<L>(src, offset_, links_.outlets, gUsed(), outletVelocity_);
+            });
         if (!inPlace()) {
             T* dst = other();
-            sweep<Sweep::push>(src, dst);
-            applyLinks(dst, links_);
+            stage("streamCollide", [&] { sweep<Sweep::push>(src, dst); });
+            applyLinks(dst, links_, stage);
             currentIsA_ = !currentIsA_;
         } else if (evenNext_) {
-            sweep<Sweep::aaEven>(src, src);
-            applyLinks(src, localLinks_);
+            stage("streamCollide", [&] { sweep<Sweep::aaEven>(src, src); });
+            applyLinks(src, localLinks_, stage);
             evenNext_ = false;
         } else {
-            sweep<Sweep::aaOdd>(src, src);
-            applyLinks(src, links_);
+            stage("streamCollide", [&] { sweep<Sweep::aaOdd>(src, src); });
+            applyLinks(src, links_, stage);
             evenNext_ = true;
         }
         updateOffsets();
@@ -283,11 +285,13 @@ private:
 
     // The boundary passes and the halo exchange; the solid links last, since interpolated ones
     // read values that periodic copies and the halo bring.
-    void applyLinks(T* f, const BoundaryLinks& links) {
-        applyCopyLinks(f, links.copies);
-        applyOutletLinks<L>(f, links.outlets, outletVelocity_);
-        if (halo_) halo_->exchange(f, links);
-        force_ = applySolidLinks<L>(f, links.solids);
+    void applyLinks(T* f, const BoundaryLinks& links, const StageRunner& stage) {
+        stage("boundaries", [&] {
+            applyCopyLinks(f, links.copies);
+            applyOutletLinks<L>(f, links.outlets, outletVelocity_);
+        });
+        if (halo_) stage("halo", [&] { halo_->exchange(f, links); });
+        stage("obstacles", [&] { force_ = applySolidLinks<L>(f, links.solids); });
     }
 
     template <Sweep P>
@@ -342,6 +346,10 @@ std::unique_ptr<LatticeBoltzmann> createFor(const Grid& grid, const LatticeFaces
 }
 
 } // namespace
+
+void LatticeBoltzmann::step() {
+    step([](const char*, const std::function<void()>& work) { work(); });
+}
 
 std::unique_ptr<LatticeBoltzmann> LatticeBoltzmann::create(const Grid& grid,
                                                            const LatticeFaces& faces,

@@ -8,6 +8,7 @@
 // the moments and the files see the physical f_q(x) before the next collision.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <variant>
@@ -31,6 +32,9 @@ enum class Streaming { twoLattice, inPlace };
 
 // The populations of this rank's nodes as a field of Q components in storage precision.
 using PopulationField = std::variant<Field<double>, Field<float>>;
+
+// Runs one named stage of a step, work(), as the caller likes (a solver times each stage).
+using StageRunner = std::function<void(const char* stage, const std::function<void()>& work)>;
 
 struct LbmSettings {
     LatticeType lattice = LatticeType::D3Q19;
@@ -72,8 +76,14 @@ public:
 
     // Populations at equilibrium with ρ (nullptr: 1) and u, lattice units.
     virtual void initialiseEquilibrium(const ScalarField* rho, const VectorField& u) = 0;
-    // One fused stream-collide and its boundary passes.
-    virtual void step() = 0;
+    // One step in its stages, in this order, each run through `stage` under its name:
+    // "boundaries" (the outlets' velocities, read before the sweep), "streamCollide" (the fused
+    // sweep), "boundaries" (periodic images, walls and lids, inlets, outlets), "halo" (the
+    // populations across the slab faces of a parallel run; not run serially), "obstacles"
+    // (bounce-back on solids and its momentum exchange, last: interpolated links read what the
+    // periodic images and the halo bring).
+    virtual void step(const StageRunner& stage) = 0;
+    void step(); // the same stages, untimed
     // The force on the obstacles by momentum exchange during the last step (lattice units).
     virtual Vec3 obstacleForce() const = 0;
 

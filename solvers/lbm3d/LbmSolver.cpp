@@ -65,7 +65,8 @@ LbmSolver::LbmSolver(const Case& c, const Setup& setup, const parallel::SlabDeco
 }
 
 void LbmSolver::step(double) {
-    stages().time("streamCollide", [&] { lbm_->step(); }); // boundaries and halo included
+    lbm_->step(
+        [&](const char* stage, const std::function<void()>& work) { stages().time(stage, work); });
 }
 
 void LbmSolver::sample() { d_ = output_->sample(run_.clock().time(), run_.clock().step(), *lbm_); }

@@ -5,19 +5,12 @@
 // bounce-back on obstacles (with momentum exchange). With -parallel under mpirun each rank steps
 // its z slab and exchanges the populations that stream across the slab faces with its
 // neighbours (docs/SCALING.md): the populations are the serial run's bit for bit.
-#include <omp.h>
-
 #include "LbmSetup.hpp"
 #include "LbmSolver.hpp"
 #include "applications/Registry.hpp"
 #include "applications/lbm3d/Lbm3dCase.hpp"
 #include "case/CommandLine.hpp"
-#include "parallel/RankMain.hpp"
-#include "parallel/SlabDecomposition.hpp"
-#include "run/Main.hpp"
-#include "run/Solver.hpp"
-#include "run/SolverRun.hpp"
-#include "spectral/FftwMpi.hpp"
+#include "run/SolverMain.hpp"
 
 using namespace fieldkit;
 using namespace fieldkit::lbm3d;
@@ -33,29 +26,15 @@ Application lbm3dApplication() {
     return app;
 }
 
-// The run on one process, or on this rank's z slab of a parallel run (comm from -parallel).
-int runLbm3d(const CommandLine& commandLine, const parallel::Communicator& comm) {
-    const Case lcase(commandLine, "lbm3d");
-    const Setup setup = readSetup(lcase);
-    const parallel::SlabDecomposition slabs(lcase.grid(), comm); // serially the whole grid
-
-    Log log(parallel::rootOutput(comm));
-    log.header("lbm3d", commandLine.invocation, lcase.dir().string(), comm.size(),
-               omp_get_max_threads());
-    SolverRun run(lcase, "lbm3d", log, comm);
-    LbmSolver solver(lcase, setup, slabs, run, log);
-    runTimeLoop(run, solver);
-    return 0;
+// The solver's own settings from the case (bad input stops here, before the log), then the
+// solver on this rank's slabs.
+SolverFactory lbm3dSetup(const Case& c, const parallel::Communicator&) {
+    const Setup setup = readSetup(c);
+    return [&c, setup](const parallel::SlabDecomposition& slabs, SolverRun& run, Log& log) {
+        return std::make_unique<LbmSolver>(c, setup, slabs, run, log);
+    };
 }
 
 } // namespace
 
-int main(int argc, char* argv[]) {
-    return runMain("lbm3d", [&] {
-        const CommandLine commandLine = parseCommandLine(argc, argv, lbm3dApplication());
-        const parallel::MpiSession mpi(argc, argv, commandLine.parallel);
-        const fftw::MpiSession fftwMpi(mpi.communicator());
-        return parallel::runOnRanks("lbm3d", mpi,
-                                    [&] { return runLbm3d(commandLine, mpi.communicator()); });
-    });
-}
+int main(int argc, char* argv[]) { return solverMain(argc, argv, lbm3dApplication(), lbm3dSetup); }

@@ -3,19 +3,12 @@
 // projection by FFT, grid to particles (PIC, FLIP, their blend or APIC).
 // With -parallel under mpirun each rank steps its z slab and the particles in it, which migrate
 // between the ranks after each advection (docs/SCALING.md).
-#include <omp.h>
-
 #include "PicSettings.hpp"
 #include "PicSolver.hpp"
 #include "applications/Registry.hpp"
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
-#include "parallel/RankMain.hpp"
-#include "parallel/SlabDecomposition.hpp"
-#include "run/Main.hpp"
-#include "run/Solver.hpp"
-#include "run/SolverRun.hpp"
-#include "spectral/FftwMpi.hpp"
+#include "run/SolverMain.hpp"
 
 using namespace fieldkit;
 using namespace fieldkit::pic3d;
@@ -41,30 +34,16 @@ void requirePeriodicForParallel(const Case& c) {
                          "projection = none)");
 }
 
-// The run on one process, or on this rank's z slab of a parallel run (comm from -parallel).
-int runPic3d(const CommandLine& commandLine, const parallel::Communicator& comm) {
-    const Case pcase(commandLine, "pic3d");
-    if (comm.isParallel()) requirePeriodicForParallel(pcase);
-    const Settings settings = readSettings(pcase);
-    const parallel::SlabDecomposition slabs(pcase.grid(), comm); // serially the whole grid
-
-    Log log(parallel::rootOutput(comm));
-    log.header("pic3d", commandLine.invocation, pcase.dir().string(), comm.size(),
-               omp_get_max_threads());
-    SolverRun run(pcase, "pic3d", log, comm);
-    PicSolver solver(pcase, settings, slabs, run, log);
-    runTimeLoop(run, solver);
-    return 0;
+// The solver's own settings from the case (bad input stops here, before the log), then the
+// solver on this rank's slabs.
+SolverFactory pic3dSetup(const Case& c, const parallel::Communicator& comm) {
+    if (comm.isParallel()) requirePeriodicForParallel(c);
+    const Settings settings = readSettings(c);
+    return [&c, settings](const parallel::SlabDecomposition& slabs, SolverRun& run, Log& log) {
+        return std::make_unique<PicSolver>(c, settings, slabs, run, log);
+    };
 }
 
 } // namespace
 
-int main(int argc, char* argv[]) {
-    return runMain("pic3d", [&] {
-        const CommandLine commandLine = parseCommandLine(argc, argv, pic3dApplication());
-        const parallel::MpiSession mpi(argc, argv, commandLine.parallel);
-        const fftw::MpiSession fftwMpi(mpi.communicator());
-        return parallel::runOnRanks("pic3d", mpi,
-                                    [&] { return runPic3d(commandLine, mpi.communicator()); });
-    });
-}
+int main(int argc, char* argv[]) { return solverMain(argc, argv, pic3dApplication(), pic3dSetup); }
