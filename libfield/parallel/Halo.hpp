@@ -6,6 +6,7 @@
 // conditions, as in the serial call, so the result is the serial one bit for bit.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 #include "core/Field.hpp"
 #include "parallel/Communicator.hpp"
@@ -117,5 +118,25 @@ Field<T> withGhosts(const Field<T>& f, int ghosts, const SlabDecomposition& slab
     fillGhosts(out, slabs, comm);
     return out;
 }
+
+// A field as a stencil that reads across the slab faces sees it: on one rank the field itself
+// (the whole grid, whose stencils wrap periodically: no copy, no MPI call), on the slab of a
+// parallel run withGhosts(f, ghosts, ...) (collective). One type for both, so that a caller has no
+// branch of its own; the field must outlive it.
+template <class T>
+class GhostedField {
+public:
+    GhostedField(const Field<T>& f, int ghosts, const SlabDecomposition& slabs,
+                 const Communicator& comm)
+        : f_(&f) {
+        if (comm.isParallel()) copy_.emplace(withGhosts(f, ghosts, slabs, comm));
+    }
+    const Field<T>& field() const { return copy_ ? *copy_ : *f_; }
+    bool onSlab() const { return copy_.has_value(); } // a parallel run's ghosted slab
+
+private:
+    const Field<T>* f_;
+    std::optional<Field<T>> copy_;
+};
 
 } // namespace fieldkit::parallel

@@ -75,16 +75,11 @@ void covectorStep(CovectorState& s, Spectral& spectral, const Settings& settings
     const Box cells = g.local(); // the whole grid, or this rank's slab
     const std::size_t np = std::size_t(cells.count());
     const NodeNumbering number(g);
-    const parallel::SlabDecomposition* slabs =
-        spectral.communicator().isParallel() ? &spectral.slabs() : nullptr;
+    const parallel::SlabDecomposition& slabs = spectral.slabs();
+    const parallel::Communicator& comm = spectral.communicator();
+    // The fields sampled at the back-traced points (on a slab, copies with the ghost planes the
+    // kernel needs): ū at the stages (one node buffer for all of them), then uⁿ at Φ.
     const int ghosts = slabGhostPlanes(settings.interpolation);
-    // The fields sampled at the back-traced points, on a slab their ghosted copies: ū at the
-    // stages (one node buffer for all of them), then uⁿ at Φ.
-    const VectorSampler::Where where = slabs ? VectorSampler::slab : VectorSampler::wholeGrid;
-    auto ghostedOnSlab = [&](const VectorField& f) {
-        return slabs ? parallel::withGhosts(f, ghosts, *slabs, spectral.communicator())
-                     : VectorField{};
-    };
 
     // 1. ū, the extrapolated midpoint velocity
     VectorField ubar(s.U);
@@ -110,8 +105,8 @@ void covectorStep(CovectorState& s, Spectral& spectral, const Settings& settings
     std::array<PointArrays, 4> kv;
     PointArrays X;
     for (auto& a : X) a.resize(np);
-    const VectorField ubarGhosted = ghostedOnSlab(ubar);
-    const VectorSampler ubarSampler(slabs ? ubarGhosted : ubar, where);
+    const SampledField ubarSampled(ubar, ghosts, slabs, comm);
+    const VectorSampler ubarSampler(ubarSampled);
     for (int st = 0; st < t.stages; ++st) {
         for (int c = 0; c < 3; ++c) {
             double* xs = X[std::size_t(c)].data();
@@ -143,14 +138,9 @@ void covectorStep(CovectorState& s, Spectral& spectral, const Settings& settings
 
     // 3. ∇Φ = I + ∇d;  4. u* = (∇Φ)ᵀ uⁿ(Φ)
     GradientField gradD = makeGradientField(g);
-    if (slabs)
-        centralGradient4(parallel::withGhosts(displacement, 2, *slabs, spectral.communicator()),
-                         gradD);
-    else
-        centralGradient4(displacement, gradD);
+    centralGradient4(parallel::GhostedField<double>(displacement, 2, slabs, comm).field(), gradD);
     PointArrays uAtPhi;
-    const VectorField uGhosted = ghostedOnSlab(s.U);
-    VectorSampler(slabs ? uGhosted : s.U, where).sample(settings.interpolation, X, uAtPhi);
+    sampleVector(SampledField(s.U, ghosts, slabs, comm), settings.interpolation, X, uAtPhi);
     s.Uprevious = s.U;
     s.previousDeltaT = dt;
     for (int e = 0; e < 3; ++e) {

@@ -40,7 +40,7 @@ void covectorStep(CovectorState& s, Spectral& spectral, const Settings& settings
 // slab of a parallel run d must hold 2 ghost z-planes (parallel::withGhosts).
 //
 // On slabs (spectral made on a SlabDecomposition) the step runs on the rank's z-planes: the
-// back-traces sample ghosted copies (sampleVectorOnSlab, slabGhostPlanes(kernel) planes), so the
+// back-traces sample ghosted copies (a SampledField, slabGhostPlanes(kernel) planes), so the
 // Courant number of the step must be <= 1.
 void centralGradient4(const VectorField& d, GradientField& grad);
 

@@ -113,9 +113,10 @@ void addPseRate(const PointArrays& x, const PointArrays& alpha, const Grid& grid
     pseRate(x, alpha, grid, nu, x[0].size(), rate);
 }
 
-void addPseRateOnSlab(const PointArrays& x, const PointArrays& alpha, const Grid& grid, double nu,
-                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm,
-                      PointArrays& rate) {
+void addPseRate(const PointArrays& x, const PointArrays& alpha, const Grid& grid, double nu,
+                const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm,
+                PointArrays& rate) {
+    if (!comm.isParallel()) return addPseRate(x, alpha, grid, nu, rate);
     const std::size_t n = x[0].size();
     const int nz = grid.cells(2), me = comm.rank();
     const double dz = grid.spacing(2), z0 = grid.origin()[2];

@@ -14,18 +14,19 @@
 
 namespace fieldkit::vortex {
 
-// rate[c][p] += the PSE term of particle p.
+// rate[c][p] += the PSE term of particle p, for the particles of one rank (the whole grid).
 void addPseRate(const PointArrays& x, const PointArrays& alpha, const Grid& grid, double nu,
                 PointArrays& rate);
 
-// addPseRate on the slabs of a parallel run (collective): x are this rank's points (the
+// The same for one rank or many: on one rank the call above; on the slabs of a parallel run
+// (collective) x are this rank's points (the
 // particles of its slab, moved by a Runge-Kutta stage by less than pseMargin cells along z;
 // RunError, on every rank, for a point beyond). Every point of another rank within 4ε + pseMargin
 // cells of a slab along z is sent to that rank (the halo), so each rank's rates sum over the
 // neighbours the serial sum has, in another order (round-off).
 constexpr double pseMargin = 2.0;
-void addPseRateOnSlab(const PointArrays& x, const PointArrays& alpha, const Grid& grid, double nu,
-                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm,
-                      PointArrays& rate);
+void addPseRate(const PointArrays& x, const PointArrays& alpha, const Grid& grid, double nu,
+                const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm,
+                PointArrays& rate);
 
 } // namespace fieldkit::vortex

@@ -11,50 +11,17 @@ namespace {
 
 SpectralFilter dealiasOnly(const Settings& settings) { return {settings.dealias, 0.0, 0.0}; }
 
-// The particle-grid transfers of the run: on the whole grid, or on this rank's slab of a
-// parallel run (spectral made on slabs), through ghost planes (vicGhostPlanes()), with the
-// particles handed to the rank of their slab after each step and a particle halo for PSE.
-// Every call is collective there.
-class Transfers {
-public:
-    explicit Transfers(const Spectral& spectral)
-        : spectral_(spectral), grid_(spectral.grid()),
-          slabs_(spectral.communicator().isParallel() ? &spectral.slabs() : nullptr),
-          comm_(&spectral.communicator()) {}
+// A field as this rank's particles sample it: the field itself on one rank, on a slab of a
+// parallel run a copy with vicGhostPlanes() ghost planes (collective).
+SampledField sampled(const Field<double>& f, const Spectral& spectral) {
+    return SampledField(f, vicGhostPlanes(), spectral.slabs(), spectral.communicator());
+}
 
-    void spread(const ParticleSet& p, VectorField& omega) const {
-        spreadVorticity(p, spectral_.slabs(), *comm_, omega);
-    }
-    void sampleVelocity(const VectorField& u, const PointArrays& x, PointArrays& v) const {
-        if (!slabs_) return sampleVector(u, InterpolationKernel::m4prime, x, v);
-        sampleVectorOnSlab(ghosted(u), InterpolationKernel::m4prime, x, v);
-    }
-    void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
-                                   const PointArrays& x, VelocitySamples& out) const {
-        if (!slabs_) return vortex::sampleVelocityAndGradient(u, gradU, x, out);
-        sampleVelocityAndGradientOnSlab(ghosted(u), ghosted(gradU), x, out);
-    }
-    // Positions wrapped into the box, then (parallel) each particle to its slab's rank.
-    void relocate(ParticleSet& p) const {
-        p.wrapPeriodic(grid_);
-        if (slabs_) parallel::migrateParticles(p, *slabs_, *comm_);
-    }
-    // PSE diffusion rates; on slabs with the halo of the other ranks' particles.
-    void addPse(const PointArrays& x, const PointArrays& alpha, double nu,
-                PointArrays& rate) const {
-        if (!slabs_) return addPseRate(x, alpha, grid_, nu, rate);
-        addPseRateOnSlab(x, alpha, grid_, nu, *slabs_, *comm_, rate);
-    }
-
-private:
-    Field<double> ghosted(const Field<double>& f) const {
-        return parallel::withGhosts(f, vicGhostPlanes(), *slabs_, *comm_);
-    }
-    const Spectral& spectral_;
-    Grid grid_;
-    const parallel::SlabDecomposition* slabs_;
-    const parallel::Communicator* comm_;
-};
+// Positions wrapped into the box, then (parallel) each particle to its slab's rank.
+void relocate(ParticleSet& p, const Spectral& spectral) {
+    p.wrapPeriodic(spectral.grid());
+    parallel::migrateParticles(p, spectral.slabs(), spectral.communicator());
+}
 
 // dα/dt = ∇u α (classical stretching) from samples of ∇u at the particles.
 void stretchingRate(const VelocitySamples& smp, const PointArrays& alpha, PointArrays& rate) {
@@ -91,12 +58,12 @@ void combine(const PointArrays& base, const std::array<PointArrays, 4>& k,
 } // namespace
 
 void solveParticles(VicState& s, Spectral& spectral, const Settings& settings) {
-    const Transfers transfers(spectral);
-    transfers.spread(s.particles, s.spread);
+    spreadVorticity(s.particles, spectral.slabs(), spectral.communicator(), s.spread);
     spectral.velocityFromVorticity(s.spread, dealiasOnly(settings), settings.meanVelocity, s.U,
                                    s.gradU);
     vorticityFromGradient(s.gradU, s.omega);
-    transfers.sampleVelocity(s.U, s.particles.x, s.particles.v);
+    sampleVector(sampled(s.U, spectral), InterpolationKernel::m4prime, s.particles.x,
+                 s.particles.v);
 }
 
 void particlesFromVorticity(VicState& s, Spectral& spectral, const Settings& settings,
@@ -116,29 +83,30 @@ void vicStep(VicState& s, Spectral& spectral, const Settings& settings, double n
     stage.enableCirculation();
     VelocitySamples smp;
     const bool pse = settings.diffusion == Diffusion::pse && nu > 0;
-    const Transfers transfers(spectral);
     for (int st = 0; st < t.stages; ++st) {
         const ParticleSet* at = &p;
         if (st > 0) { // the stage's particles, spread and solved for their own velocity
             combine(p.x, kx, t.a[st], st, dt, stage.x);
             combine(p.alpha, ka, t.a[st], st, dt, stage.alpha);
             stage.mass.resize(p.size());
-            transfers.spread(stage, s.spread);
+            spreadVorticity(stage, spectral.slabs(), spectral.communicator(), s.spread);
             spectral.velocityFromVorticity(s.spread, dealiasOnly(settings), settings.meanVelocity,
                                            s.U, s.gradU);
             at = &stage;
         }
-        transfers.sampleVelocityAndGradient(s.U, s.gradU, at->x, smp);
+        sampleVelocityAndGradient(sampled(s.U, spectral), sampled(s.gradU, spectral), at->x, smp);
         kx[std::size_t(st)] = smp.u;
         stretchingRate(smp, at->alpha, ka[std::size_t(st)]);
-        if (pse) transfers.addPse(at->x, at->alpha, nu, ka[std::size_t(st)]);
+        if (pse)
+            addPseRate(at->x, at->alpha, spectral.grid(), nu, spectral.slabs(),
+                       spectral.communicator(), ka[std::size_t(st)]);
     }
     combine(PointArrays(p.x), kx, t.b, t.stages, dt, p.x);
     combine(PointArrays(p.alpha), ka, t.b, t.stages, dt, p.alpha);
-    transfers.relocate(p);
+    relocate(p, spectral);
     s.timeSinceRemesh += dt;
     if (remesh) {
-        transfers.spread(p, s.spread);
+        spreadVorticity(p, spectral.slabs(), spectral.communicator(), s.spread);
         const double diffusionNu = settings.diffusion == Diffusion::spectral ? nu : 0.0;
         particlesFromVorticity(s, spectral, settings, s.spread, rho, diffusionNu,
                                s.timeSinceRemesh);

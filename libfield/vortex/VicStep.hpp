@@ -15,7 +15,7 @@
 // along z, so a step's Courant number must be <= 1), and after the step (not between stages:
 // the stage rates stay with the particles that made them) each particle goes to the rank of its
 // slab. Remeshing puts one particle at each cell centre of the slab. PSE sums over the
-// particles of the other ranks within its reach too (addPseRateOnSlab's halo).
+// particles of the other ranks within its reach too (addPseRate's halo).
 #include "core/Field.hpp"
 #include "core/ParticleSet.hpp"
 #include "spectral/Spectral.hpp"

@@ -254,16 +254,23 @@ void spreadVorticity(const ParticleSet& p, VectorField& omega) {
     spreadVorticity(p, parallel::SlabDecomposition(omega.grid(), serial), serial, omega);
 }
 
-void sampleVector(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
+void sampleVector(const SampledField& f, InterpolationKernel kernel, const PointArrays& x,
                   PointArrays& values) {
-    VectorSampler(f, VectorSampler::wholeGrid).sample(kernel, x, values);
+    VectorSampler(f).sample(kernel, x, values);
 }
 
-VectorSampler::VectorSampler(const VectorField& f, Where where) : f_(f), where_(where) {
-    if (where == wholeGrid)
-        requireWholeGrid(f, 3, "the sampled field");
+void sampleVector(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
+                  PointArrays& values) {
+    const auto serial = parallel::Communicator::serial();
+    sampleVector(SampledField(f, 0, parallel::SlabDecomposition(f.grid(), serial), serial), kernel,
+                 x, values);
+}
+
+VectorSampler::VectorSampler(const SampledField& f) : f_(f.field()), onSlab_(f.onSlab()) {
+    if (onSlab_)
+        requireSlab(f_, 3, "the sampled field");
     else
-        requireSlab(f, 3, "the sampled field");
+        requireWholeGrid(f_, 3, "the sampled field");
 }
 
 VectorSampler::~VectorSampler() = default;
@@ -275,8 +282,8 @@ void VectorSampler::sample(InterpolationKernel kernel, const PointArrays& x,
         copyNodeValues(f_, values);
         return;
     }
-    const int first = where_ == wholeGrid ? 0 : f_.allocated().lo[2];
-    const int last = where_ == wholeGrid ? f_.grid().cells(2) - 1 : f_.allocated().hi[2];
+    const int first = onSlab_ ? f_.allocated().lo[2] : 0;
+    const int last = onSlab_ ? f_.allocated().hi[2] : f_.grid().cells(2) - 1;
     if (!rows_) rows_ = std::make_unique<PaddedRows>(f_, first, last);
     const PaddedRows& rows = *rows_;
     const StencilGrid g(f_.grid());
@@ -288,7 +295,7 @@ void VectorSampler::sample(InterpolationKernel kernel, const PointArrays& x,
     int outside = 0;
     withInterpolationKernel(kernel, [&](auto kern) {
         using K = decltype(kern);
-        if (where_ == wholeGrid) {
+        if (!onSlab_) {
 #pragma omp parallel for schedule(static)
             for (std::size_t q = 0; q < np; ++q) {
                 Stencil<K::width> st;
@@ -317,11 +324,10 @@ int slabGhostPlanes(InterpolationKernel kernel) {
 
 int vicGhostPlanes() { return M4PrimeKernel::width / 2 + 2; }
 
-void sampleVectorOnSlab(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
-                        PointArrays& values) {
-    VectorSampler(f, VectorSampler::slab).sample(kernel, x, values);
-}
+namespace {
 
+// sampleVelocityAndGradient on the slab: u and gradU hold the rank's planes and the same number
+// of ghost planes.
 void sampleVelocityAndGradientOnSlab(const VectorField& u, const GradientField& gradU,
                                      const PointArrays& x, VelocitySamples& out) {
     requireSlab(u, 3, "u");
@@ -362,6 +368,15 @@ void sampleVelocityAndGradientOnSlab(const VectorField& u, const GradientField& 
         for (int c = 0; c < 9; ++c) out.grad[std::size_t(c)][q] = s.get(3 + c);
     }
     requireInside(outside, u.ghosts());
+}
+
+} // namespace
+
+void sampleVelocityAndGradient(const SampledField& u, const SampledField& gradU,
+                               const PointArrays& x, VelocitySamples& out) {
+    if (u.onSlab() || gradU.onSlab())
+        return sampleVelocityAndGradientOnSlab(u.field(), gradU.field(), x, out);
+    sampleVelocityAndGradient(u.field(), gradU.field(), x, out);
 }
 
 void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,

@@ -12,6 +12,7 @@
 #include "core/Field.hpp"
 #include "core/ParticleSet.hpp"
 #include "parallel/Communicator.hpp"
+#include "parallel/Halo.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "spectral/Spectral.hpp"
 #include "vortex/InterpolationKernels.hpp"
@@ -38,17 +39,20 @@ void spreadVorticity(const ParticleSet& p, const parallel::SlabDecomposition& sl
 // The same on the whole grid of one rank.
 void spreadVorticity(const ParticleSet& p, VectorField& omega);
 
+// The fields sampled at points: on one rank the whole grid (x, y, z wrap periodically), on the
+// slab of a parallel run the rank's z-planes and ghost planes (x and y wrap, z does not: the
+// ghost planes hold the planes across the slab's faces, periodic ones included), the points
+// being the rank's (back-traces, its particles). On a slab, a point whose stencil reaches beyond
+// the ghost planes is a RunError (never a wrong read).
+using SampledField = parallel::GhostedField<double>;
+
 // values[c][q] = f_c(x_q) = Σ_i w_i(x_q) f_c,i with the kernel, for a 3-component field.
+void sampleVector(const SampledField& f, InterpolationKernel kernel, const PointArrays& x,
+                  PointArrays& values);
+// The same on the whole grid of one rank.
 void sampleVector(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
                   PointArrays& values);
-
-// sampleVector on a slab of a parallel run: f holds the rank's z-planes and ghost planes filled
-// by parallel::fillGhosts; x and y wrap periodically, z does not (the ghost planes hold the
-// planes across the slab's faces, periodic ones included). Points are the rank's back-traces.
-// RunError when a point's stencil reaches beyond the ghost planes (never a wrong read).
-void sampleVectorOnSlab(const VectorField& f, InterpolationKernel kernel, const PointArrays& x,
-                        PointArrays& values);
-// The ghost width sampleVectorOnSlab needs for back-traces of at most one cell's move along z
+// The ghost width sampleVector on a slab needs for back-traces of at most one cell's move along z
 // (Courant number <= 1): a W-node kernel at s = k + 1/2 + δ reads planes floor(k + δ) − (W/2 − 1)
 // to floor(k + δ) + W/2, so W/2 + 1 planes serve |δ| < 2, leaving room for the overshoot of the
 // interpolated stage velocities over max |u|.
@@ -57,18 +61,17 @@ int slabGhostPlanes(InterpolationKernel kernel);
 struct PaddedRows;
 
 // A 3-component field sampled more than once (the stages of a back-trace): its node buffer is
-// built on the first sample that needs the kernel, then reused. sampleVector and
-// sampleVectorOnSlab are one sample of a VectorSampler each. The field must outlive it.
+// built on the first sample that needs the kernel, then reused. sampleVector is one sample of a
+// VectorSampler. The field must outlive it.
 class VectorSampler {
 public:
-    enum Where { wholeGrid, slab }; // slab: as sampleVectorOnSlab
-    VectorSampler(const VectorField& f, Where where);
+    explicit VectorSampler(const SampledField& f);
     ~VectorSampler();
     void sample(InterpolationKernel kernel, const PointArrays& x, PointArrays& values) const;
 
 private:
     const VectorField& f_;
-    Where where_;
+    bool onSlab_;
     mutable std::unique_ptr<PaddedRows> rows_;
 };
 
@@ -77,6 +80,9 @@ struct VelocitySamples {
     PointArrays u;
     std::array<std::vector<double>, 9> grad; // 3 i + j: ∂u_i/∂x_j
 };
+void sampleVelocityAndGradient(const SampledField& u, const SampledField& gradU,
+                               const PointArrays& x, VelocitySamples& out);
+// The same on the whole grid of one rank.
 void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
                                const PointArrays& x, VelocitySamples& out);
 
@@ -86,11 +92,6 @@ void sampleVelocityAndGradient(const VectorField& u, const GradientField& gradU,
 // in (z0 − 2, z0 + planes + 2) and its M4' footprint floor(s − ½) − 1 ... floor(s − ½) + 2 in
 // planes z0 − 4 ... z0 + planes + 3: 4 ghost planes each side.
 int vicGhostPlanes();
-
-// sampleVelocityAndGradient on the slab: u and gradU hold the rank's planes and the same number
-// of ghost planes filled by parallel::fillGhosts. RunError as in sampleVectorOnSlab.
-void sampleVelocityAndGradientOnSlab(const VectorField& u, const GradientField& gradU,
-                                     const PointArrays& x, VelocitySamples& out);
 
 // One particle per cell at the cell centres, alpha = ω_i ΔV, mass = ρ ΔV, v = u_i: over the
 // whole grid, or the rank's slab (fields on the slab), in node order (x fastest, then y, z).
