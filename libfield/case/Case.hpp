@@ -42,6 +42,8 @@ public:
     // application: the binary reading the case; a case set up for another solver is an error
     // (unless --controlDict.application says otherwise). Empty for utilities serving any solver.
     Case(const CommandLine& commandLine, const std::string& application = {});
+    // The case reads its command line's overrides later (read()): it must outlive the case.
+    Case(const CommandLine&& commandLine, const std::string& application = {}) = delete;
 
     const std::filesystem::path& dir() const { return dir_; }
     std::string name() const; // the case directory's name

@@ -70,7 +70,8 @@ TEST(Registry, ControlDictApplicationIsOneOfTheRegisteredSolvers) {
     }
     for (const auto& name : applicationNames()) {
         TempDir d;
-        const Case c(writeCase(d, name, ""));
+        const CommandLine named = writeCase(d, name, "");
+        const Case c(named);
         EXPECT_EQ(applicationOf(c).name, name);
     }
 }
@@ -78,8 +79,9 @@ TEST(Registry, ControlDictApplicationIsOneOfTheRegisteredSolvers) {
 TEST(Registry, StartStateIsTheSolversOwn) {
     for (const auto& name : applicationNames()) {
         TempDir dir;
-        const Case c(writeCase(
-            dir, name, "solid = " + std::string(name == "lbm3d" ? "true" : "false") + "\n"));
+        const CommandLine cl = writeCase(
+            dir, name, "solid = " + std::string(name == "lbm3d" ? "true" : "false") + "\n");
+        const Case c(cl); // the case keeps a pointer to its command line
         const SetFieldsDict dict = readSetFieldsDict(c);
         Spectral spectral(c.grid(), FftPlanner::estimate);
         const StartState s = applicationOf(c).startState(c, dict.spec, &spectral);
