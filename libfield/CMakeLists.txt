@@ -6,7 +6,8 @@ target_include_directories(field PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(field
   PUBLIC OpenMP::OpenMP_CXX MPI::MPI_CXX Eigen3::Eigen
   PUBLIC Boost::program_options PRIVATE PkgConfig::FFTW3 ${FFTW3_THREADS_LIB} ${FFTW3_MPI_LIB}
-          HDF5::HDF5 ${VTK_LIBRARIES})
+          HDF5::HDF5 ${VTK_LIBRARIES} ${HYPRE_LIBRARY})
+target_include_directories(field PRIVATE ${HYPRE_INCLUDE_DIR})
 set_target_properties(field PROPERTIES OUTPUT_NAME field LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_subdirectory(core)
@@ -21,3 +22,4 @@ add_subdirectory(initial)
 add_subdirectory(lbm)
 add_subdirectory(vortex)
 add_subdirectory(parallel)
+add_subdirectory(pressure)

@@ -20,6 +20,7 @@ endfunction()
 fieldkit_mpi_test(test_parallel_layer)
 fieldkit_mpi_test(test_parallel_io)
 fieldkit_mpi_test(test_distributed_spectral)
+fieldkit_mpi_test(test_distributed_pressure) # the pressure solves on slabs (issue 17)
 fieldkit_mpi_test(test_particle_slabs) # pic3d -parallel: transfers, seeding, diagnostics on slabs
 
 # A case rewritten through the parallel layer, for the utilities to read (tests/integration/mpi.cmake).
