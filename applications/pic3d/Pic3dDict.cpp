@@ -19,6 +19,9 @@ DictionarySchema pic3dDictSchema() {
              "particle advection: euler with v_p, rk2/rk3 through the grid velocity");
     s.choice("projection", {"spectral", "centralDifference", "none"}, "spectral",
              "pressure projection (none: no pressure step)");
+    s.choice("splitting", {"firstOrder", "reflection"}, "firstOrder",
+             "the step: firstOrder (METHODS 2, one projection) or reflection (METHODS 2a, "
+             "advection-reflection, second order in deltaT, two projections)");
     s.optional<int>("diagnosticsInterval", 1,
                     "steps between rows of postProcessing/diagnostics.csv", atLeast(1));
     return s;

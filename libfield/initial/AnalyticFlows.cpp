@@ -36,9 +36,10 @@ VelocityFunction analyticVelocity(const InitialCondition& ic, const Grid& g) {
     switch (ic.type) {
     case InitialType::uniform: return [u = ic.velocity](const Vec3&) { return u; };
     case InitialType::taylorGreen2D:
-        return [ic, g](const Vec3& x) {
+        return [ic, g](const Vec3& x) -> Vec3 { // a Vec3, not Eigen's expression of a temporary
             const Vec3 X = boxAngles(g, x);
-            return Vec3(ic.U0 * sin(X[0]) * cos(X[1]), -ic.U0 * cos(X[0]) * sin(X[1]), 0);
+            return Vec3(ic.U0 * sin(X[0]) * cos(X[1]), -ic.U0 * cos(X[0]) * sin(X[1]), 0) +
+                   ic.velocity; // translating with it (METHODS 2a's unsteady test)
         };
     case InitialType::taylorGreen3D:
         return [ic, g](const Vec3& x) {

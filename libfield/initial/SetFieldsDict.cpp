@@ -14,7 +14,7 @@ const std::vector<std::string> typeNames{"uniform",       "taylorGreen2D",   "ta
 // The [initial] keys each type reads (besides type and seedParticles).
 const std::map<std::string, std::vector<std::string>> keysOfType{
     {"uniform", {"velocity"}},
-    {"taylorGreen2D", {"U0"}},
+    {"taylorGreen2D", {"U0", "velocity"}},
     {"taylorGreen3D", {"U0"}},
     {"abc", {"A", "B", "C", "k"}},
     {"shearLayer", {"U0", "thickness", "perturbation", "mode"}},
@@ -141,7 +141,9 @@ DictionarySchema setFieldsDictSchema(const std::vector<std::string>& rings,
     DictionarySchema s("setFieldsDict", "system/setFieldsDict",
                        "the start state (see the setFields usage above)");
     s.choice("initial.type", typeNames, "", "the initial condition (METHODS 7)");
-    s.optional<Vec3>("initial.velocity", Vec3::Zero(), "uniform: the velocity");
+    s.optional<Vec3>("initial.velocity", Vec3::Zero(),
+                     "uniform: the velocity; taylorGreen2D: a uniform velocity added (the vortex "
+                     "translating with it)");
     s.optional<double>("initial.U0", 1.0, "taylorGreen2D/3D, shearLayer: the amplitude");
     s.optional<double>("initial.A", 1.0, "abc: coefficient of sin kz, cos kz");
     s.optional<double>("initial.B", 1.0, "abc: coefficient of sin kx, cos kx");

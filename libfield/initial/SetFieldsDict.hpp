@@ -4,7 +4,7 @@
 //   [initial]
 //   type = uniform | taylorGreen2D | taylorGreen3D | abc | shearLayer | vortexRing
 //          | rigidRotation | randomSolenoidal              (required)
-//   velocity = 0 0 0        uniform: the velocity
+//   velocity = 0 0 0        uniform: the velocity; taylorGreen2D: added (a translating vortex)
 //   U0 = 1                  taylorGreen2D/3D, shearLayer: the amplitude
 //   A = 1, B = 1, C = 1     abc: the coefficients (one key per line)
 //   k = 1                   abc: the mode number (wavenumber 2π k / L; ω = (2π k/L) u)

@@ -23,6 +23,11 @@ Settings readSettings(const Case& c) {
     s.projection = projection == "spectral"            ? Projection::spectral
                    : projection == "centralDifference" ? Projection::centralDifference
                                                        : Projection::none;
+    s.splitting = d.get<std::string>("splitting") == "reflection" ? Splitting::reflection
+                                                                  : Splitting::firstOrder;
+    if (s.splitting == Splitting::reflection && s.projection == Projection::none)
+        throw d.error("splitting", "firstOrder with projection = none (reflection reflects "
+                                   "across the projection)");
     s.diagnosticsInterval = d.get<int>("diagnosticsInterval");
     if (s.projection != Projection::none && !c.grid().fullyPeriodic())
         throw d.error("projection",

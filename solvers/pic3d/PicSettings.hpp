@@ -11,6 +11,8 @@
 namespace fieldkit::pic3d {
 
 enum class Projection { spectral, centralDifference, none };
+// METHODS §2's step, or §2a's advection–reflection (two half steps, two projections).
+enum class Splitting { firstOrder, reflection };
 
 struct Settings {
     TransferScheme transfer = TransferScheme::apic;
@@ -20,6 +22,7 @@ struct Settings {
     std::uint64_t seed = 1;
     AdvectionScheme advection = AdvectionScheme::rk2;
     Projection projection = Projection::spectral;
+    Splitting splitting = Splitting::firstOrder;
     int diagnosticsInterval = 1;
 };
 

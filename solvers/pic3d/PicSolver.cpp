@@ -38,7 +38,10 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
     log.info("Starting from time " + run.start().name + " with " + std::to_string(particles) +
              " particles" + (start.seeded ? " seeded from U" : "") + "; transfer " +
              std::string(toString(settings_.transfer)) + ", kernel " +
-             std::string(toString(settings_.kernel)));
+             std::string(toString(settings_.kernel)) +
+             (settings_.splitting == Splitting::reflection
+                  ? "; advection-reflection (METHODS 2a, two projections per step)"
+                  : ""));
     if (c.physics().g.squaredNorm() > 0 && settings_.projection != Projection::none)
         log.info("Note: on the periodic box the body force g only accelerates the mean flow "
                  "(METHODS 3)");
@@ -75,12 +78,46 @@ void PicSolver::step(double dt) {
             "a step with Courant number <= 1 with -parallel (the ghost planes of a slab "
             "serve particles moving up to one cell per step); it gives " +
                 std::to_string(courant_));
+    if (settings_.splitting == Splitting::reflection)
+        stepWithReflection(dt);
+    else
+        stepFirstOrder(dt);
+}
+
+// METHODS §2, in the order of the notes.
+void PicSolver::stepFirstOrder(double dt) {
     const PhysicalProperties& physics = case_.physics();
     StageTimes& t = stages();
-    t.time("advect", [&] { advectParticles(s_, settings_, dt, slabs_, comm_); });
+    t.time("advect", [&] { advectParticles(s_, settings_, dt, s_.gridVelocity, slabs_, comm_); });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), dt); });
     t.time("projection", [&] { projectVelocity(s_, settings_, spectral_.get(), physics.rho, dt); });
+    t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
+}
+
+// METHODS §2a: half a step to the projection, the particles reflected across it, and the second
+// half advected with the extrapolated velocity and projected.
+void PicSolver::stepWithReflection(double dt) {
+    const PhysicalProperties& physics = case_.physics();
+    const double half = dt / 2;
+    StageTimes& t = stages();
+    t.time("advect", [&] {
+        keepStartOfStep(s_);
+        advectParticles(s_, settings_, half, s_.gridVelocity, slabs_, comm_);
+    });
+    t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
+    t.time("forces", [&] {
+        applyForces(s_, physics, spectral_.get(), half);
+        keepUnprojectedVelocity(s_);
+    });
+    t.time("projection",
+           [&] { projectVelocity(s_, settings_, spectral_.get(), physics.rho, half); });
+    t.time("reflection", [&] { reflectToParticles(s_, settings_, slabs_, comm_); });
+    t.time("advect", [&] { advectSecondHalf(s_, settings_, half, slabs_, comm_); });
+    t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
+    t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), half); });
+    t.time("projection",
+           [&] { projectVelocity(s_, settings_, spectral_.get(), physics.rho, half); });
     t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
 }
 

@@ -35,6 +35,8 @@ public:
     const Field<double>* field(std::string_view name) const override;
 
 private:
+    void stepFirstOrder(double dt);
+    void stepWithReflection(double dt);
     Diagnostics diagnostics() const;
     void writeRow(const Diagnostics& row);
 

@@ -6,16 +6,16 @@
 #include "core/Loop.hpp"
 #include "parallel/Halo.hpp"
 #include "parallel/ParticleMigration.hpp"
+#include "particles/Interpolation.hpp"
 
 namespace fieldkit::pic3d {
 
-void advectParticles(State& s, const Settings& settings, double dt,
+void advectParticles(State& s, const Settings& settings, double dt, const VectorField& through,
                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm) {
     if (!comm.isParallel() || settings.advection == AdvectionScheme::forwardEuler) {
-        advect(s.particles, settings.advection, dt, s.gridVelocity, settings.kernel);
+        advect(s.particles, settings.advection, dt, through, settings.kernel);
     } else {
-        const VectorField u =
-            parallel::withGhosts(s.gridVelocity, advectionGhostPlanes, slabs, comm);
+        const VectorField u = parallel::withGhosts(through, advectionGhostPlanes, slabs, comm);
         advect(s.particles, settings.advection, dt, u, settings.kernel);
     }
     if (comm.isParallel()) parallel::migrateParticles(s.particles, slabs, comm); // wrapped above
@@ -69,6 +69,69 @@ void transferToParticles(State& s, const Settings& settings,
     parallel::fillGhosts(s.gridVelocity, slabs, comm);
     gridToParticle(s.particles, settings.kernel, settings.transfer, settings.flipRatio,
                    s.gridVelocity, s.gridVelocityOld);
+}
+
+namespace {
+// out = 2 a − b over the allocated cells, ghosts included (a and b have the same layout).
+void twiceMinus(const VectorField& a, const VectorField& b, VectorField& out) {
+    if (out.size() != a.size()) out = VectorField(a.grid(), 3, a.ghosts(), "U2");
+    const double* pa = a.data();
+    const double* pb = b.data();
+    double* po = out.data();
+    const std::int64_t n = a.size();
+#pragma omp parallel for schedule(static)
+    for (std::int64_t q = 0; q < n; ++q) po[q] = 2 * pa[q] - pb[q];
+}
+
+void copyInto(const VectorField& from, VectorField& to) {
+    if (to.size() != from.size())
+        to = from;
+    else
+        std::copy(from.data(), from.data() + from.size(), to.data());
+}
+} // namespace
+
+void keepStartOfStep(State& s) { copyInto(s.gridVelocity, s.startVelocity); }
+
+void keepUnprojectedVelocity(State& s) { copyInto(s.gridVelocity, s.unprojectedVelocity); }
+
+void reflectToParticles(State& s, const Settings& settings,
+                        const parallel::SlabDecomposition& slabs,
+                        const parallel::Communicator& comm) {
+    // v_p⁰ for euler's second half: advection left v_p as it was, and no particle has moved
+    // between ranks since it (the second half reads it in this order).
+    if (settings.advection == AdvectionScheme::forwardEuler)
+        s.startParticleVelocity = s.particles.v;
+    VectorField reflected;
+    twiceMinus(s.gridVelocity, s.unprojectedVelocity, reflected);
+    parallel::fillGhosts(reflected, slabs, comm);
+    gridToParticle(s.particles, settings.kernel, settings.transfer, settings.flipRatio, reflected,
+                   s.gridVelocityOld);
+}
+
+void advectSecondHalf(State& s, const Settings& settings, double dt,
+                      const parallel::SlabDecomposition& slabs,
+                      const parallel::Communicator& comm) {
+    if (settings.advection != AdvectionScheme::forwardEuler) {
+        VectorField extrapolated;
+        twiceMinus(s.gridVelocity, s.startVelocity, extrapolated);
+        advectParticles(s, settings, dt, extrapolated, slabs, comm);
+        return;
+    }
+    parallel::fillGhosts(s.gridVelocity, slabs, comm);
+    std::array<std::vector<double>, 3> half;
+    interpolate(s.gridVelocity, settings.kernel, s.particles.x, half);
+    ParticleSet& p = s.particles;
+    const std::size_t n = p.size();
+    for (int c = 0; c < 3; ++c) {
+        double* x = p.x[std::size_t(c)].data();
+        const double* uh = half[std::size_t(c)].data();
+        const double* v0 = s.startParticleVelocity[std::size_t(c)].data();
+#pragma omp parallel for schedule(static)
+        for (std::size_t q = 0; q < n; ++q) x[q] += dt * (2 * uh[q] - v0[q]);
+    }
+    p.wrapPeriodic(s.gridVelocity.grid());
+    if (comm.isParallel()) parallel::migrateParticles(p, slabs, comm);
 }
 
 namespace {

@@ -22,10 +22,11 @@ constexpr int transferGhostPlanes = 3;
 // of it) before the 3 planes of a transfer: 5.
 constexpr int advectionGhostPlanes = 5;
 
-// 1. x_p += dt v_p (euler) or through the grid velocity (rk2, rk3); wrapped into the box. On
-//    slabs each particle then migrates to the rank owning its cell; rk2 and rk3 sample a copy
-//    of the velocity with advectionGhostPlanes filled.
-void advectParticles(State& s, const Settings& settings, double dt,
+// 1. x_p += dt v_p (euler) or through the grid velocity `through` (rk2, rk3: the last projected
+//    field, s.gridVelocity, in METHODS §2's step); wrapped into the box. On slabs each particle
+//    then migrates to the rank owning its cell; rk2 and rk3 sample a copy of the velocity with
+//    advectionGhostPlanes filled.
+void advectParticles(State& s, const Settings& settings, double dt, const VectorField& through,
                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm);
 // 2. m_i, v_i from the particles (with APIC's affine term); v_i^old kept for FLIP. On slabs
 //    m_i and (mv)_i go into the slab and its ghost planes, the ghosts are added into the cells
@@ -42,6 +43,23 @@ void projectVelocity(State& s, const Settings& settings, Spectral* spectral, dou
 void transferToParticles(State& s, const Settings& settings,
                          const parallel::SlabDecomposition& slabs,
                          const parallel::Communicator& comm);
+
+// Advection-reflection (METHODS §2a), between the stages above:
+// before the first half step's advection: keeps u⁰;
+void keepStartOfStep(State& s);
+// after the first half step's forces: keeps ũ, the velocity the projection starts from;
+void keepUnprojectedVelocity(State& s);
+// after its projection: the particles take û = 2 u^½ − ũ the way step 5 takes the projected
+// field (FLIP and the blend add û − v_i^old: the forces' change once, the projection's twice;
+// for euler advection v_p⁰ is kept first);
+void reflectToParticles(State& s, const Settings& settings,
+                        const parallel::SlabDecomposition& slabs,
+                        const parallel::Communicator& comm);
+// the second half step's advection, with the extrapolated velocity 2 u^½ − u⁰ (rk2, rk3 through
+// that grid field; euler by x_p += dt (2 u^½(x_p) − v_p⁰), so that with the first half
+// x_p¹ = x_p⁰ + 2 dt u^½(x_p^½), the midpoint rule).
+void advectSecondHalf(State& s, const Settings& settings, double dt,
+                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm);
 
 // The largest step maxCo allows on the fastest particle of every rank (nothing when all are at
 // rest), and the fastest particle's Courant number max |v_p| dt / dx.

@@ -21,6 +21,8 @@ function(fieldkit_mpi_pic3d name)
 endfunction()
 fieldkit_mpi_pic3d(parallel_flip_rk2_matches_serial flip rk2 0.02 ranks)
 fieldkit_mpi_pic3d(parallel_apic_euler_matches_serial apic euler 0 ranks)
+fieldkit_mpi_pic3d(parallel_flip_reflection_matches_serial flip rk2 0.02 ranks reflection)
+fieldkit_mpi_pic3d(parallel_apic_euler_reflection_matches_serial apic euler 0 ranks reflection)
 fieldkit_mpi_pic3d(restart_from_2_ranks_on_3_matches_serial apic rk2 0.02 restart)
 fieldkit_mpi_pic3d(parallel_walls_refused apic euler 0 walls)
 # SIGTERM to one rank and to mpirun: one consistent time, every rank ends (every solver).

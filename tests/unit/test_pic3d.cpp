@@ -71,7 +71,7 @@ RotationResult rotate(TransferScheme transfer, KernelType kernel) {
     const auto serial = parallel::Communicator::serial();
     const parallel::SlabDecomposition whole(g, serial);
     for (int n = 0; n < steps; ++n) {
-        advectParticles(state, s, dt, whole, serial);
+        advectParticles(state, s, dt, state.gridVelocity, whole, serial);
         transferToGrid(state, s, whole, serial);
         applyForces(state, still, nullptr, dt);
         projectVelocity(state, s, nullptr, 1.0, dt);

@@ -12,10 +12,12 @@
 # sums. A step does 20 transforms (projection with pressure 7, viscous factor 6, the
 # diagnostics' curl 6, one spare for the transfers' reordered sums), so the tolerance is
 # eps log2(N) x 20 x steps (2.2e-16 x 11.9 x 20 x steps).
-# Args: mpiexec TRANSFER ADVECTION NU MODE (e.g. flip rk2 0.02 ranks: rk2 samples the ghost-filled
-# grid velocity, nu > 0 the spectral viscous factor).
+# Args: mpiexec TRANSFER ADVECTION NU MODE [SPLITTING] (e.g. flip rk2 0.02 ranks: rk2 samples the
+# ghost-filled grid velocity, nu > 0 the spectral viscous factor). SPLITTING = reflection
+# (METHODS 2a) does two projections and two viscous factors per step: 33 transforms, so the
+# factor 20 becomes 40.
 set -eu
-mpiexec=$1 transfer=$2 advection=$3 nu=$4 mode=$5
+mpiexec=$1 transfer=$2 advection=$3 nu=$4 mode=$5 splitting=${6:-firstOrder}
 export PATH="$FIELDKIT_BIN:$PATH"
 PY=/usr/bin/python3
 compare="$PY $FIELDKIT_SOURCE/tests/integration/mpi/pic3d_compare.py"
@@ -30,8 +32,8 @@ make_case() {
     printf 'cells = 16 16 15\nlength = 6.283185307179586 6.283185307179586 5.890486225480862\n' \
         > "$dir/system/meshDict"
     printf 'nu = %s\n' "$4" > "$dir/constant/physicalProperties"
-    printf 'transfer = %s\nkernel = quadratic\nparticlesPerCell = 8\nadvection = %s\n' "$2" "$3" \
-        > "$dir/system/pic3dDict"
+    printf 'transfer = %s\nkernel = quadratic\nparticlesPerCell = 8\nadvection = %s\nsplitting = %s\n' \
+        "$2" "$3" "$splitting" > "$dir/system/pic3dDict"
     printf '[initial]\ntype = randomSolenoidal\nk0 = 2\nenergy = 0.5\nseed = 3\n' \
         > "$dir/system/setFieldsDict"
     setFields -case "$dir" > "$dir/log.setFields"
@@ -60,8 +62,10 @@ fresh "$FIELDKIT_SCRATCH/restart"
 pic3d -case "$serial" > "$serial/log"
 last=$(ls "$serial" | grep -E '^[0-9.]+$' | sort -g | tail -1)
 steps=$($PY -c "import h5py; print(h5py.File('$serial/$last/fields.h5')['/'].attrs['step'])")
-tol=$($PY -c "import math; print(2.2e-16 * math.log2(16 * 16 * 15) * 20 * $steps)")
-echo "$transfer, advection $advection, nu $nu: last time $last, $steps steps, tolerance $tol"
+transforms=20
+[ "$splitting" = reflection ] && transforms=40
+tol=$($PY -c "import math; print(2.2e-16 * math.log2(16 * 16 * 15) * $transforms * $steps)")
+echo "$transfer, advection $advection, nu $nu, $splitting: last time $last, $steps steps, tolerance $tol"
 
 if [ "$mode" = ranks ]; then
     for n in 1 2 3; do

@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # A run stopped at a written time and restarted with startFrom = latestTime gives results
 # bit-identical to the uninterrupted run: every dataset of fields.h5 and particles.h5, and every
-# numeric column of postProcessing/diagnostics.csv. Usage: restart.sh TRANSFER
+# numeric column of postProcessing/diagnostics.csv. Usage: restart.sh TRANSFER [SPLITTING]
 source "$(dirname "$0")/common.sh"
 transfer=${1:-apic}
+splitting=${2:-firstOrder}
 two_pi=6.283185307179586
 make() {
   new_case "$1" "32 32 1" "$two_pi $two_pi $(awk "BEGIN { print $two_pi / 32 }")"
   sed -i 's/^endTime = .*/endTime = 2/; s/^writeInterval = .*/writeInterval = 0.5/' "$1/system/controlDict"
   printf 'maxCo = 0.5\nstartFrom = latestTime\n' >> "$1/system/controlDict"
   printf 'nu = 0.01\n' > "$1/constant/physicalProperties"
-  printf 'transfer = %s\nparticlesPerCell = 4\nadvection = rk2\n' "$transfer" > "$1/system/pic3dDict"
+  printf 'transfer = %s\nparticlesPerCell = 4\nadvection = rk2\nsplitting = %s\n' "$transfer" "$splitting" \
+    > "$1/system/pic3dDict"
   printf '[initial]\ntype = taylorGreen2D\n' > "$1/system/setFieldsDict"
   setFields -case "$1" > "$1/log.setFields"
 }

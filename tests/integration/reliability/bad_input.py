@@ -220,6 +220,11 @@ ROWS = [
     ("flipRatio above 1", "pic3d", "pic3d", overwrite(PD, "transfer = blend\nflipRatio = 1.5\n"),
      [], r"pic3dDict.*flipRatio.*1.5"),
     ("flipRatio below 0", "pic3d", "pic3d", None, ["--pic3dDict.flipRatio=-0.1"], r"flipRatio.*-0.1"),
+    ("unknown splitting", "pic3d", "pic3d", None, ["--pic3dDict.splitting=strang"],
+     r"pic3dDict.*splitting.*strang"),
+    ("reflection without projection", "pic3d", "pic3d",
+     overwrite(PD, "splitting = reflection\nprojection = none\n"), [],
+     r"pic3dDict.*splitting.*firstOrder with projection = none"),
     ("unknown initial type", "setFields", "pic3d", overwrite(SD, "[initial]\ntype = vortexSheet\n"),
      [], r"setFieldsDict.*type.*vortexSheet"),
     # physics
