@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
         solver.roundTripUnnormalised(b, q);
         std::vector<double> solve, transforms;
         const double residual = domain.relativeResidual(b, p); // measured once, not timed
-        for (int rep = 0; rep < repeats; ++rep) { // interleaved
+        for (int rep = 0; rep < repeats; ++rep) {              // interleaved
             double t0 = now(comm);
             solver.solve(b, p);
             solve.push_back(now(comm) - t0);

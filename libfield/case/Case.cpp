@@ -18,6 +18,10 @@ DictionarySchema controlDictSchema(const std::vector<std::string>& applications)
     s.optionalNoDefault<double>("maxCo", "adaptive time step: the largest Courant number",
                                 inRange(0, 1));
     s.optional<int>("timePrecision", 6, "significant digits of time directory names", atLeast(1));
+    s.optional<double>("progressInterval", 30.0,
+                       "wall-clock seconds between the log's progress lines (step, time, "
+                       "seconds per step, time left) when stdout is not a terminal",
+                       positive());
     s.choice("fftwPlanner", {"measure", "estimate"}, "measure",
              "FFTW planning (estimate is fast to plan, for tests)");
     return s;
@@ -79,6 +83,7 @@ Case::Case(const CommandLine& commandLine, const std::string& application)
     c.maxCo = controlDict_.find<double>("maxCo");
     c.timePrecision = controlDict_.get<int>("timePrecision");
     c.fftwPlanner = controlDict_.get<std::string>("fftwPlanner");
+    c.progressInterval = controlDict_.get<double>("progressInterval");
     if (!(c.endTime > c.startTime))
         throw controlDict_.error("endTime",
                                  "a time after startTime = " + detail::defaultText(c.startTime));
@@ -105,8 +110,17 @@ Case::Case(const CommandLine& commandLine, const std::string& application)
                                       " is (periodic faces come in pairs), or a non-periodic " +
                                       faceNames[lower ? 2 * a : 2 * a + 1]);
     }
-    grid_ = Grid(meshDict_.get<Index3>("cells"), meshDict_.get<Vec3>("origin"),
-                 meshDict_.get<Vec3>("length"), faces);
+    // One cell thick is a 2D case: walls on both faces would confine the flow to a one-cell gap
+    // (lbm3d bounces every z-moving population there) instead of leaving the axis out.
+    const Index3 cells = meshDict_.get<Index3>("cells");
+    for (int a = 0; a < 3; ++a)
+        if (cells[a] == 1 && faces[2 * a].kind != BoundaryKind::periodic)
+            throw meshDict_.error(std::string("boundary.") + faceNames[2 * a],
+                                  std::string("periodic on an axis one cell thick (a 2D case); "
+                                              "walls on both faces of it leave a one-cell gap, "
+                                              "not a plane: give the axis more cells, or "
+                                              "periodic faces"));
+    grid_ = Grid(cells, meshDict_.get<Vec3>("origin"), meshDict_.get<Vec3>("length"), faces);
 
     physics_.nu = physical.get<double>("nu");
     physics_.rho = physical.get<double>("rho");

@@ -22,6 +22,8 @@ struct ControlSettings {
     std::optional<double> maxCo;
     int timePrecision = 6;
     std::string fftwPlanner = "measure"; // measure | estimate
+    // Wall-clock seconds between the log's progress lines when stdout is not a terminal.
+    double progressInterval = 30;
 };
 
 struct PhysicalProperties {

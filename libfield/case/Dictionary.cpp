@@ -114,6 +114,13 @@ void validate(boost::any& out, const std::vector<std::string>& tokens, DoubleTri
 void validate(boost::any& out, const std::vector<std::string>& tokens, IntTriple*, int) {
     validateList<int, 3>(out, tokens);
 }
+void validate(boost::any& out, const std::vector<std::string>& tokens, TrueOrFalse*, int) {
+    po::validators::check_first_occurrence(out);
+    const auto words = splitWords(tokens);
+    if (words.size() != 1 || (words[0] != "true" && words[0] != "false"))
+        throw po::invalid_option_value(po::validators::get_single_string(tokens));
+    out = TrueOrFalse{words[0] == "true"};
+}
 
 } // namespace detail
 

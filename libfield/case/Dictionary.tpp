@@ -12,9 +12,15 @@ struct NumberList {
 };
 using DoubleTriple = NumberList<double, 3>;
 using IntTriple = NumberList<int, 3>;
+// A boolean is the word true or false, as -help says (Program_options' own bool also takes
+// yes, on, 1, ...: a `solid = yes` would pass where the help promised an error).
+struct TrueOrFalse {
+    bool value = false;
+};
 
 void validate(boost::any& out, const std::vector<std::string>& tokens, DoubleTriple*, int);
 void validate(boost::any& out, const std::vector<std::string>& tokens, IntTriple*, int);
+void validate(boost::any& out, const std::vector<std::string>& tokens, TrueOrFalse*, int);
 
 template <class T>
 struct Stored {
@@ -25,6 +31,11 @@ template <>
 struct Stored<Vec3> {
     using type = DoubleTriple;
     static Vec3 fromUser(const DoubleTriple& v) { return {v.values[0], v.values[1], v.values[2]}; }
+};
+template <>
+struct Stored<bool> {
+    using type = TrueOrFalse;
+    static bool fromUser(const TrueOrFalse& v) { return v.value; }
 };
 template <>
 struct Stored<Index3> {

@@ -97,6 +97,16 @@ VortexRingSpec readRing(const Dictionary& d, const std::string& name, const Grid
     return r;
 }
 
+// Whether any cell centre of the grid is inside the region (a cell is inside when its centre is).
+bool marksACell(const Region& r, const Grid& g) {
+    const Box all = g.global();
+    for (int k = all.lo[2]; k <= all.hi[2]; ++k)
+        for (int j = all.lo[1]; j <= all.hi[1]; ++j)
+            for (int i = all.lo[0]; i <= all.hi[0]; ++i)
+                if (r.contains(g.cellCentre(i, j, k))) return true;
+    return false;
+}
+
 Region readRegion(const Dictionary& d, const std::string& name) {
     const std::string s = "region." + name + ".";
     Region r;
@@ -217,7 +227,14 @@ SetFieldsDict readSetFieldsDict(const Case& c) {
                                           "] (or remove the ring sections)");
     for (const auto& name : rings)
         spec.initial.rings.push_back(readRing(d, name, grid, out.warnings));
-    for (const auto& name : regions) spec.regions.push_back(readRegion(d, name));
+    for (const auto& name : regions) {
+        spec.regions.push_back(readRegion(d, name));
+        if (!marksACell(spec.regions.back(), grid))
+            throw d.error("region." + name + ".shape",
+                          "a region containing at least one cell centre: [region." + name +
+                              "] marks no cell (it lies outside the box, or between the cell "
+                              "centres: smaller than a cell)");
+    }
 
     if (auto need = boxRequirement(spec.initial.type, grid)) {
         if (spec.initial.type == InitialType::vortexRing ||

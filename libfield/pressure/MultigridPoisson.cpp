@@ -72,7 +72,8 @@ MultigridPoisson::MultigridPoisson(const PressureDomain& domain, const SolverCon
     checkHypre(HYPRE_StructGridSetExtents(h.grid, h.lower, h.upper), "StructGridSetExtents");
     HYPRE_Int period[3]{};
     for (int a = 0; a < 3; ++a)
-        period[a] = domain.face(Face(2 * a)) == FaceRule::periodic && g.cells(a) > 1 ? g.cells(a) : 0;
+        period[a] =
+            domain.face(Face(2 * a)) == FaceRule::periodic && g.cells(a) > 1 ? g.cells(a) : 0;
     checkHypre(HYPRE_StructGridSetPeriodic(h.grid, period), "StructGridSetPeriodic");
     checkHypre(HYPRE_StructGridAssemble(h.grid), "StructGridAssemble");
 
@@ -101,9 +102,9 @@ MultigridPoisson::MultigridPoisson(const PressureDomain& domain, const SolverCon
         for (int a = 0; a < 3; ++a) c[a + 1] = -s.neighbour[std::size_t(2 * a)];
     });
     HYPRE_Int entries[4] = {0, 1, 2, 3};
-    checkHypre(HYPRE_StructMatrixSetBoxValues(h.matrix, h.lower, h.upper, 4, entries,
-                                              coefficients.data()),
-               "StructMatrixSetBoxValues");
+    checkHypre(
+        HYPRE_StructMatrixSetBoxValues(h.matrix, h.lower, h.upper, 4, entries, coefficients.data()),
+        "StructMatrixSetBoxValues");
     checkHypre(HYPRE_StructMatrixAssemble(h.matrix), "StructMatrixAssemble");
 
     for (HYPRE_StructVector* v : {&h.rhs, &h.solution}) {
@@ -133,7 +134,8 @@ MultigridPoisson::MultigridPoisson(const PressureDomain& domain, const SolverCon
     HYPRE_StructPFMGSetNumPreRelax(h.pfmg, 1);
     HYPRE_StructPFMGSetNumPostRelax(h.pfmg, 1);
     HYPRE_StructPFMGSetMaxLevels(h.pfmg, multigridLevels(g));
-    HYPRE_StructPFMGSetRAPType(h.pfmg, 0); // Galerkin coarse operators: robust around obstacles // Galerkin coarse operators: robust around obstacles
+    HYPRE_StructPFMGSetRAPType(h.pfmg, 0); // Galerkin coarse operators: robust around obstacles //
+                                           // Galerkin coarse operators: robust around obstacles
     HYPRE_StructPCGSetPrecond(h.pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, h.pfmg);
     checkHypre(HYPRE_StructPCGSetup(h.pcg, h.matrix, h.rhs, h.solution), "StructPCGSetup");
 }

@@ -34,7 +34,8 @@ PressureDomain::PressureDomain(const parallel::SlabDecomposition& slabs,
     auto out = kinds_.view();
     loopSerial(kinds_.interior(), [&](int i, int j, int k) {
         if (in(i, j, k) > std::uint8_t(CellKind::air))
-            throw std::invalid_argument("PressureDomain: a cell kind that is not fluid, solid or air");
+            throw std::invalid_argument(
+                "PressureDomain: a cell kind that is not fluid, solid or air");
         out(i, j, k) = in(i, j, k);
     });
     classify();

@@ -44,7 +44,9 @@ public:
     const parallel::Communicator& communicator() const { return comm_; }
     FaceRule face(Face f) const { return faces_[f]; }
     CellKind kind(int i, int j, int k) const { return CellKind(kinds_(i, j, k)); }
-    bool fluid(int i, int j, int k) const { return kinds_(i, j, k) == std::uint8_t(CellKind::fluid); }
+    bool fluid(int i, int j, int k) const {
+        return kinds_(i, j, k) == std::uint8_t(CellKind::fluid);
+    }
     // The kinds with one ghost layer (filled), for loops that read many cells.
     const CellKinds& kinds() const { return kinds_; }
 

@@ -20,7 +20,7 @@ namespace {
 struct AxisTransform {
     fftw_r2r_kind forward = FFTW_R2HC;
     fftw_r2r_kind inverse = FFTW_HC2R;
-    double normalisation = 1; // inverse(forward(x)) = normalisation · x
+    double normalisation = 1;       // inverse(forward(x)) = normalisation · x
     std::vector<double> eigenvalue; // λ(m) ≥ 0: −L's eigenvalue along this axis
 };
 
@@ -87,8 +87,7 @@ struct TransformPoisson::Plans {
     }
     // p̂ = −b̂ / Σ λ, the null mode (Σ λ = 0) set to zero, and the transforms' normalisation.
     void divideByEigenvalues() {
-        const double norm =
-            axes[0].normalisation * axes[1].normalisation * axes[2].normalisation;
+        const double norm = axes[0].normalisation * axes[1].normalisation * axes[2].normalisation;
         const int nx = n[0];
         const auto& lx = axes[0].eigenvalue;
         const auto& ly = axes[1].eigenvalue;
@@ -139,8 +138,8 @@ TransformPoisson::TransformPoisson(const PressureDomain& domain)
         return;
     }
     ptrdiff_t localPlanes = 0, localZ0 = 0, yRows = 0, y0 = 0;
-    const ptrdiff_t alloc = fftw_mpi_local_size_3d_transposed(
-        s.n[2], s.n[1], s.n[0], c.comm(), &localPlanes, &localZ0, &yRows, &y0);
+    const ptrdiff_t alloc = fftw_mpi_local_size_3d_transposed(s.n[2], s.n[1], s.n[0], c.comm(),
+                                                              &localPlanes, &localZ0, &yRows, &y0);
     if (int(localPlanes) != s.planes || int(localZ0) != s.z0)
         throw std::logic_error("TransformPoisson: the slabs are not FFTW-MPI's layout");
     s.transposed = true;
@@ -174,7 +173,6 @@ PoissonReport TransformPoisson::solve(const ScalarField& b, ScalarField& p) {
     fftw_execute(s.inverse.get());
     s.unstage(p, 1.0);
     return {}; // direct: no iterations, exact to round-off
-
 }
 
 void TransformPoisson::roundTripUnnormalised(const ScalarField& in, ScalarField& out) {

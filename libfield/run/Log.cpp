@@ -53,6 +53,8 @@ void Log::executionTime() {
     out_.flush();
 }
 
+void Log::flush() { out_.flush(); }
+
 void Log::end() {
     out_ << "End\n";
     out_.flush();

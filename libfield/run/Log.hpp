@@ -18,6 +18,7 @@ public:
     void executionTime();                   // "ExecutionTime = 1.2 s  ClockTime = 2 s"
     void warning(const std::string& line);  // "--> FIELDKIT Warning : ..."
     void end();                             // "End"
+    void flush();                           // what was logged so far, out now
     double elapsedSeconds() const;          // wall time since construction
 
 private:

@@ -1,5 +1,7 @@
 #include "run/SolverRun.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -71,6 +73,9 @@ void SolverRun::startClock(double time, std::int64_t step, const ControlSettings
     clock_ = std::make_unique<TimeControl>(control, time, step);
     startStep_ = step;
     loopStart_ = std::chrono::steady_clock::now();
+    lastLogLine_ = loopStart_;
+    loopStartTime_ = time;
+    stdoutIsTerminal_ = ::isatty(STDOUT_FILENO) == 1;
     loopCpuStart_ = processCpuSeconds();
     if (comm_.isRoot()) progress_ = std::make_unique<ProgressBar>(time, case_->control().endTime);
 }
@@ -122,8 +127,28 @@ bool SolverRun::stopRequested() {
     return stopping_;
 }
 
+void SolverRun::beginLoop() {
+    if (comm_.isRoot()) log_->flush();
+}
+
+namespace {
+// "2 min 5 s", "3 h 10 min", "12 s".
+std::string duration(double seconds) {
+    const long s = std::lround(std::max(seconds, 0.0));
+    std::ostringstream o;
+    if (s >= 3600)
+        o << s / 3600 << " h " << (s % 3600) / 60 << " min";
+    else if (s >= 60)
+        o << s / 60 << " min " << s % 60 << " s";
+    else
+        o << s << " s";
+    return o.str();
+}
+} // namespace
+
 void SolverRun::reportStep(const std::string& summary, bool written) {
     if (!comm_.isRoot()) return;
+    const auto now = std::chrono::steady_clock::now();
     if (written) {
         if (progress_) progress_->finish();
         log_->time(lastName_);
@@ -131,6 +156,21 @@ void SolverRun::reportStep(const std::string& summary, bool written) {
         log_->executionTime();
         progress_ =
             std::make_unique<ProgressBar>(case_->control().startTime, case_->control().endTime);
+        lastLogLine_ = now;
+    } else if (!stdoutIsTerminal_ && std::chrono::duration<double>(now - lastLogLine_).count() >=
+                                         case_->control().progressInterval) {
+        const double wall = std::chrono::duration<double>(now - loopStart_).count();
+        const double t = clock_->time(), end = case_->control().endTime;
+        const std::int64_t steps = clock_->step() - startStep_;
+        std::ostringstream o;
+        o.precision(4);
+        o << "Progress: step " << clock_->step() << ", time " << t << " of " << end << ", "
+          << (steps > 0 ? wall / double(steps) : 0.0) << " s per step";
+        if (t > loopStartTime_)
+            o << ", about " << duration(wall * (end - t) / (t - loopStartTime_)) << " left";
+        log_->info(o.str());
+        log_->flush();
+        lastLogLine_ = now;
     }
     if (progress_) progress_->update(clock_->time());
 }

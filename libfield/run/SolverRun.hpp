@@ -64,7 +64,11 @@ public:
     // rank (or-ed over the ranks: collective when parallel) stops after the same step.
     bool stopRequested();
 
-    // The log lines and progress bar of one step: every step on the bar, a "Time =" line at writes.
+    // The start-up lines out before the first step (a redirected log shows them at once).
+    void beginLoop();
+    // The log lines and progress bar of one step: every step on the bar, a "Time =" line at
+    // writes, and when stdout is not a terminal a progress line (flushed) whenever
+    // controlDict.progressInterval seconds of wall time have passed without a log line.
     void reportStep(const std::string& summary, bool written);
     // Ends the run: the closing lines (empty ones skipped), the final timing and "End".
     void finish(const std::vector<std::string>& closing);
@@ -92,6 +96,9 @@ private:
     std::chrono::steady_clock::time_point loopStart_;
     double loopCpuStart_ = 0, writeWall_ = 0, writeCpu_ = 0;
     std::unique_ptr<ProgressBar> progress_;
+    double loopStartTime_ = 0;                          // the simulated time the loop began at
+    std::chrono::steady_clock::time_point lastLogLine_; // of the last write or progress line
+    bool stdoutIsTerminal_ = false;
 };
 
 // The start directory for controlDict's startFrom, or an InputError saying what is missing.

@@ -10,6 +10,7 @@ void runTimeLoop(SolverRun& run, Solver& solver) {
     TimeControl& clock = run.clock();
     const auto loopStart = std::chrono::steady_clock::now();
     std::int64_t steps = 0;
+    run.beginLoop();
     while (clock.running()) {
         const double dt = clock.deltaT(solver.maxDeltaT());
         solver.step(dt);

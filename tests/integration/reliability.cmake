@@ -20,3 +20,4 @@ foreach(solver lbm3d pic3d vortex3d)
   fieldkit_integration_test(${solver}_time_keeping_end_time_and_exact_restarts
                             reliability/time_keeping.sh TIMEOUT 300 ARGS ${solver})
 endforeach()
+fieldkit_integration_test(log_progress_lines_when_redirected reliability/progress_log.sh TIMEOUT 60)

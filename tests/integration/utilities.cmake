@@ -9,3 +9,4 @@ fieldkit_integration_test(utilities_fieldDiagnostics_closed_forms
                           utilities/fielddiagnostics_closed_forms.sh TIMEOUT 60)
 fieldkit_integration_test(utilities_toVTK_reads_back_equal utilities/tovtk.sh TIMEOUT 60)
 fieldkit_integration_test(utilities_plots utilities/plots.sh TIMEOUT 60)
+fieldkit_integration_test(utilities_listTimes utilities/listtimes.sh TIMEOUT 60)

@@ -74,9 +74,8 @@ void expectSlabsEqualSerial(const std::array<FaceCondition, 6>& f, bool obstacle
     loopSerial(slab.interior(), [&](int i, int j, int k) {
         worst = std::max(worst, std::abs(slab(i, j, k) - serial(i, j, k)));
     });
-    loopSerial(serial.interior(), [&](int i, int j, int k) {
-        peak = std::max(peak, std::abs(serial(i, j, k)));
-    });
+    loopSerial(serial.interior(),
+               [&](int i, int j, int k) { peak = std::max(peak, std::abs(serial(i, j, k))); });
     worst = world().max(worst);
     EXPECT_LE(worst, relativeBound * peak) << "on " << world().size() << " rank(s)";
     EXPECT_TRUE(slabReport.converged);

@@ -94,18 +94,19 @@ TEST(CommandLine, UnknownAndAbbreviatedOptionsAreErrors) {
 TEST(Case, ReadsGridControlAndDefaults) {
     TempDir dir;
     writeCase(dir.path, "maxCo = 0.5\n",
-              "origin = -1 0 0\n[boundary]\nzmin = wall\nzmax = movingWall\n"
-              "[boundary.zmax]\nvelocity = 1 0 0\n");
+              "origin = -1 0 0\n[boundary]\nymin = wall\nymax = movingWall\n"
+              "[boundary.ymax]\nvelocity = 1 0 0\n");
     auto cl = parse({"-case", dir.path.string(), "--controlDict.endTime=2"});
     Case c(cl, "pic3d");
     EXPECT_EQ(c.control().endTime, 2.0);
     EXPECT_EQ(c.control().maxCo, 0.5);
     EXPECT_EQ(c.grid().cells(), (Index3{8, 8, 1}));
     EXPECT_EQ(c.grid().origin(), Vec3(-1, 0, 0));
-    EXPECT_EQ(c.grid().face(zmax).kind, BoundaryKind::movingWall);
-    EXPECT_EQ(c.grid().face(zmax).velocity, Vec3(1, 0, 0));
+    EXPECT_EQ(c.grid().face(ymax).kind, BoundaryKind::movingWall);
+    EXPECT_EQ(c.grid().face(ymax).velocity, Vec3(1, 0, 0));
     EXPECT_TRUE(c.grid().periodic(0));
-    EXPECT_FALSE(c.grid().periodic(2));
+    EXPECT_FALSE(c.grid().periodic(1));
+    EXPECT_TRUE(c.grid().periodic(2));
     EXPECT_EQ(c.physics().nu, 0.0); // no physicalProperties: defaults
     EXPECT_EQ(c.name(), dir.path.filename().string());
 }
@@ -119,6 +120,16 @@ TEST(Case, EndTimeBeforeStartTimeIsAnError) {
 TEST(Case, ApplicationMismatchSaysWhichSolver) {
     auto e = caseErrorOf("", "", {"--controlDict.application=lbm3d"});
     EXPECT_NE(e.find("set up for lbm3d"), std::string::npos) << e;
+}
+
+// A 2D case (one cell along z) with walls on both z faces is a one-cell gap, not a plane.
+TEST(Case, WallsOnAnAxisOneCellThickAreAnError) {
+    auto e = caseErrorOf("", "[boundary]\nzmin = wall\nzmax = movingWall\n");
+    EXPECT_NE(e.find("system/meshDict"), std::string::npos) << e;
+    EXPECT_NE(e.find("boundary.zmin"), std::string::npos) << e;
+    EXPECT_NE(e.find("one cell thick"), std::string::npos) << e;
+    EXPECT_EQ(caseErrorOf("", "[boundary]\nzmin = wall\nzmax = wall\n", {"--meshDict.cells=8 8 2"}),
+              "");
 }
 
 TEST(Case, UnpairedPeriodicFaceNamesMeshDict) {

@@ -21,6 +21,7 @@ DictionarySchema controlSchema() {
     s.optional<Index3>("cells", Index3{8, 8, 8}, "cells", allAtLeast(1));
     s.optional<Vec3>("boundary.zmax.velocity", Vec3::Zero(), "lid velocity");
     s.choice("boundary.zmax.kind", {"wall", "periodic"}, "periodic", "face kind");
+    s.optional<bool>("writeStress", false, "a switch");
     return s;
 }
 
@@ -84,6 +85,22 @@ TEST(Dictionary, BadValueNamesKeyValueAndExpectedType) {
                    {"system/controlDict:3", "cells", "three integers"});
     expectMentions(errorOf("application = pic3d\nendTime = 1\ntimePrecision = 2.5\n"),
                    {"timePrecision", "'2.5'", "an integer"});
+}
+
+// -help says "true or false", so exactly those two words are booleans (Program_options' own
+// bool would also take yes, no, on, off, 1 and 0).
+TEST(Dictionary, BooleanIsTrueOrFalseOnly) {
+    for (const char* word : {"true", "false"}) {
+        TempDir dir;
+        writeText(dir.path / "system/controlDict",
+                  std::string("application = pic3d\nendTime = 1\nwriteStress = ") + word + "\n");
+        EXPECT_EQ(Dictionary::read(dir.path, controlSchema()).get<bool>("writeStress"),
+                  std::string(word) == "true");
+    }
+    for (const char* word : {"yes", "no", "on", "1", "0", "True"})
+        expectMentions(
+            errorOf(std::string("application = pic3d\nendTime = 1\nwriteStress = ") + word + "\n"),
+            {"system/controlDict:3", "writeStress", word, "true or false"});
 }
 
 TEST(Dictionary, WrongWordListsTheAllowedWords) {

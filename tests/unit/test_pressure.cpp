@@ -59,8 +59,8 @@ ScalarField manufactured(const PressureDomain& d, unsigned seed) {
     auto v = p.view();
     loopSerial(p.interior(), [&](int i, int j, int k) {
         const Vec3 x = d.grid().cellCentre(i, j, k);
-        v(i, j, k) = d.fluid(i, j, k) ? std::cos(3 * x[0]) * std::sin(2 * x[1] + x[2]) + 0.3 * u(rng)
-                                      : 0.0;
+        v(i, j, k) =
+            d.fluid(i, j, k) ? std::cos(3 * x[0]) * std::sin(2 * x[1] + x[2]) + 0.3 * u(rng) : 0.0;
     });
     if (d.singular()) d.removeFluidMean(p);
     return p;
@@ -252,7 +252,8 @@ TEST(PoissonSolver, ChoosesTheExactSolveWhereOneApplies) {
               PoissonMethod::multigrid);
     EXPECT_TRUE(cannotApply(PoissonMethod::spectral, box.domain()));
     EXPECT_TRUE(cannotApply(PoissonMethod::cosine, periodic.domain()));
-    EXPECT_TRUE(cannotApply(PoissonMethod::cosine, box.domain(withBall(box.grid, CellKind::solid))));
+    EXPECT_TRUE(
+        cannotApply(PoissonMethod::cosine, box.domain(withBall(box.grid, CellKind::solid))));
     EXPECT_FALSE(cannotApply(PoissonMethod::multigrid, periodic.domain()));
     EXPECT_THROW(makePoissonSolver(PoissonMethod::spectral, box.domain()), std::invalid_argument);
     EXPECT_EQ(makePoissonSolver(PoissonMethod::multigrid, box.domain())->method(),

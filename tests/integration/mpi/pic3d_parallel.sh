@@ -32,8 +32,10 @@ make_case() {
     printf 'cells = 16 16 15\nlength = 6.283185307179586 6.283185307179586 5.890486225480862\n' \
         > "$dir/system/meshDict"
     printf 'nu = %s\n' "$4" > "$dir/constant/physicalProperties"
-    printf 'transfer = %s\nkernel = quadratic\nparticlesPerCell = 8\nadvection = %s\nsplitting = %s\n' \
-        "$2" "$3" "$splitting" > "$dir/system/pic3dDict"
+    printf 'transfer = %s\nkernel = quadratic\nparticlesPerCell = 8\nadvection = %s\n' "$2" "$3" \
+        > "$dir/system/pic3dDict"
+    # Only when asked: the default case stays the one older binaries read (scripts/compare-outputs).
+    [ "$splitting" = firstOrder ] || printf 'splitting = %s\n' "$splitting" >> "$dir/system/pic3dDict"
     printf '[initial]\ntype = randomSolenoidal\nk0 = 2\nenergy = 0.5\nseed = 3\n' \
         > "$dir/system/setFieldsDict"
     setFields -case "$dir" > "$dir/log.setFields"

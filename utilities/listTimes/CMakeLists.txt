@@ -1,0 +1,2 @@
+add_executable(listTimes main.cpp)
+target_link_libraries(listTimes PRIVATE field applications)
