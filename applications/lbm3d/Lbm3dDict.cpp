@@ -30,6 +30,9 @@ DictionarySchema lbm3dDictSchema() {
                                 positive());
     s.optionalNoDefault<double>("referenceArea", "area A of the drag coefficient Cd", positive());
     s.optional<bool>("writeStress", false, "write the viscous stress tensor at each write time");
+    s.choice("initialisation", {"consistent", "equilibrium"}, "consistent",
+             "the start from U (and p or rho): consistent adds the non-equilibrium part of "
+             "U's strain rate (Chapman-Enskog), equilibrium starts at f_eq alone");
     return s;
 }
 

@@ -103,18 +103,33 @@ public:
                             l.haloSend[1].size() * (peers().rank[1] >= 0));
     }
 
-    void initialiseEquilibrium(const ScalarField* rho, const VectorField& u) override {
+    void initialise(const ScalarField* rho, const VectorField& u,
+                    const Field<double>* gradU) override {
         T* f = current();
+        const double tau = settings_.relaxation.tau;
         forEachNode(grid_.local(), [&](int i, int j, int k) {
             const bool fluid = isFluid(i, j, k);
             const double r = fluid && rho ? (*rho)(i, j, k) : 1.0;
             const double v[3] = {fluid ? u(i, j, k, 0) : 0.0, fluid ? u(i, j, k, 1) : 0.0,
                                  fluid ? u(i, j, k, 2) : 0.0};
             const double usq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+            double strain[3][3] = {};
+            if (fluid && gradU)
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b)
+                        strain[a][b] =
+                            0.5 * ((*gradU)(i, j, k, 3 * a + b) + (*gradU)(i, j, k, 3 * b + a));
             const std::int64_t n = node(i, j, k);
-            for (int q = 0; q < L::Q; ++q)
-                f[offset_[q] + n] = T(storesDeviation<T> ? equilibriumDeviation<L>(q, r, v, usq)
-                                                         : equilibrium<L>(q, r, v, usq));
+            for (int q = 0; q < L::Q; ++q) {
+                double qs = 0; // Q_q : S with c_s² = 1/3
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b)
+                        qs += (L::c[q][a] * L::c[q][b] - (a == b ? 1.0 / 3.0 : 0.0)) * strain[a][b];
+                const double neq = -3.0 * L::w[q] * r * tau * qs;
+                f[offset_[q] + n] = T((storesDeviation<T> ? equilibriumDeviation<L>(q, r, v, usq)
+                                                          : equilibrium<L>(q, r, v, usq)) +
+                                      neq);
+            }
         });
     }
 

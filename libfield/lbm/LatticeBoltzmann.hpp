@@ -74,8 +74,17 @@ public:
     // The memory the populations take (both buffers for two lattices, one in place).
     virtual std::int64_t populationBytes() const = 0;
 
-    // Populations at equilibrium with ρ (nullptr: 1) and u, lattice units.
-    virtual void initialiseEquilibrium(const ScalarField* rho, const VectorField& u) = 0;
+    // Populations from ρ (nullptr: 1), u and, when gradU is given (9 components, 3 a + b =
+    // ∂u_a/∂x_b, lattice units), the non-equilibrium part of the Chapman–Enskog expansion,
+    // f_q = f_q^eq(ρ, u) − w_q ρ τ / c_s² Q_q : S with Q_q = c_q c_q − c_s² I and S the strain
+    // rate ½(∇u + ∇uᵀ) (τ: the relaxation time that sets ν), so that the start carries the
+    // viscous stress of u instead of ringing it in as sound (issue 20). Neither changes ρ or
+    // ρu (Σ_q w_q Q_q = 0 = Σ_q w_q c_q Q_q). Solid nodes: equilibrium at rest.
+    virtual void initialise(const ScalarField* rho, const VectorField& u,
+                            const Field<double>* gradU) = 0;
+    void initialiseEquilibrium(const ScalarField* rho, const VectorField& u) {
+        initialise(rho, u, nullptr);
+    }
     // One step in its stages, in this order, each run through `stage` under its name:
     // "boundaries" (the outlets' velocities, read before the sweep), "streamCollide" (the fused
     // sweep), "boundaries" (periodic images, walls and lids, inlets, outlets), "halo" (the

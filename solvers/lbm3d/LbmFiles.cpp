@@ -9,6 +9,7 @@
 #include "core/Loop.hpp"
 #include "io/FieldFile.hpp"
 #include "io/FiniteCheck.hpp"
+#include "parallel/Halo.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -57,6 +58,44 @@ void checkPopulationsMatch(const io::FieldFileReader& in, const Setup& s) {
     }
 }
 
+// ∇u at the fluid nodes (9 components, 3 a + b = ∂u_a/∂x_b, per node spacing): central
+// differences between fluid neighbours, one-sided where one neighbour is a solid node or beyond
+// a wall, 0 along an axis with neither (or of one node).
+Field<double> strainGradient(const lbm::LatticeBoltzmann& lbm, const VectorField& U,
+                             const parallel::SlabDecomposition& slabs,
+                             const parallel::Communicator& comm) {
+    const Grid& g = slabs.localGrid();
+    const VectorField u = parallel::withGhosts(U, 1, slabs, comm);
+    Field<std::uint8_t> fluid(g, 1, 1, "fluid");
+    loopSerial(g.local(), [&](int i, int j, int k) { fluid(i, j, k) = lbm.isFluid(i, j, k); });
+    parallel::fillGhosts(fluid, slabs, comm);
+    Field<double> grad(g, 9, 0, "gradU");
+    parallelFor(g.local(), [&](int i, int j, int k) {
+        if (!fluid(i, j, k)) return;
+        for (int b = 0; b < 3; ++b) {
+            Index3 lo{i, j, k}, hi{i, j, k};
+            lo[b] -= 1;
+            hi[b] += 1;
+            const auto usable = [&](const Index3& n) {
+                const bool inside = g.periodic(b) || (n[b] >= 0 && n[b] < g.cells(b));
+                return g.cells(b) > 1 && inside && fluid(n[0], n[1], n[2]);
+            };
+            const bool l = usable(lo), h = usable(hi);
+            for (int a = 0; a < 3; ++a) {
+                double d = 0;
+                if (l && h)
+                    d = 0.5 * (u(hi[0], hi[1], hi[2], a) - u(lo[0], lo[1], lo[2], a));
+                else if (h)
+                    d = u(hi[0], hi[1], hi[2], a) - u(i, j, k, a);
+                else if (l)
+                    d = u(i, j, k, a) - u(lo[0], lo[1], lo[2], a);
+                grad(i, j, k, 3 * a + b) = d;
+            }
+        }
+    });
+    return grad;
+}
+
 } // namespace
 
 std::filesystem::path fieldsFile(const io::TimeEntry& start) {
@@ -96,8 +135,9 @@ std::optional<ScalarField> readSolidDistance(const std::filesystem::path& fields
     return d;
 }
 
-Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup& s,
-                lbm::LatticeBoltzmann& lbm, const parallel::Communicator& comm) {
+Start readStart(const std::filesystem::path& fields, const parallel::SlabDecomposition& slabs,
+                const Setup& s, lbm::LatticeBoltzmann& lbm, const parallel::Communicator& comm) {
+    const Grid& g = slabs.localGrid();
     const io::FieldFileReader in(fields, g);
     Start start;
     start.time = in.meta().time;
@@ -149,7 +189,13 @@ Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup&
     }));
     for (std::int64_t n = 0; n < U.size(); ++n)
         U.data()[n] = s.units.velocityToLattice(U.data()[n]);
-    lbm.initialiseEquilibrium(hasRho || hasP ? &rho : nullptr, U);
+    const ScalarField* density = hasRho || hasP ? &rho : nullptr;
+    if (s.consistentStart) {
+        const Field<double> gradU = strainGradient(lbm, U, slabs, comm);
+        lbm.initialise(density, U, &gradU);
+    } else {
+        lbm.initialiseEquilibrium(density, U);
+    }
     return start;
 }
 

@@ -35,9 +35,11 @@ bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::ui
 std::optional<ScalarField>
 readSolidDistance(const std::filesystem::path& fields, const Grid& g,
                   const parallel::Communicator& comm = parallel::Communicator::serial());
-Start readStart(const std::filesystem::path& fields, const Grid& g, const Setup& s,
-                lbm::LatticeBoltzmann& lbm,
-                const parallel::Communicator& comm = parallel::Communicator::serial());
+// The start state from fields.h5: the populations f when it holds them, else f from U and ρ
+// (from rho, or p) with the strain rate's non-equilibrium part unless lbm3dDict says
+// initialisation = equilibrium. slabs: the grid's decomposition (g is its local grid).
+Start readStart(const std::filesystem::path& fields, const parallel::SlabDecomposition& slabs,
+                const Setup& s, lbm::LatticeBoltzmann& lbm, const parallel::Communicator& comm);
 
 // The macroscopic fields in physical units (stress only when given).
 void physicalFields(const lbm::LatticeBoltzmann& lbm, const lbm::Units& units, ScalarField& rho,

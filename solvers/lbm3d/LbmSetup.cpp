@@ -86,6 +86,7 @@ Setup readSetup(const Case& c) {
         throw d.error(s.referenceVelocity ? "referenceVelocity" : "referenceArea",
                       "referenceVelocity and referenceArea together (Cd = 2 F/(rho U^2 A))");
     s.writeStress = d.get<bool>("writeStress");
+    s.consistentStart = d.get<std::string>("initialisation") == "consistent";
     s.interpolatedObstacles = d.get<std::string>("obstacleBoundary") == "bouzidi";
     s.dragDirection = dragDirection(g, phys.g);
     return s;

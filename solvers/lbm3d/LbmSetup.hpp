@@ -20,6 +20,7 @@ struct Setup {
     int diagnosticsInterval = 100;
     std::optional<double> referenceVelocity, referenceArea;
     bool writeStress = false;
+    bool consistentStart = true;        // lbm3dDict.initialisation: f_eq plus the strain's f_neq
     bool interpolatedObstacles = false; // obstacleBoundary bouzidi
     Vec3 dragDirection = Vec3::UnitX(); // the direction of the drag in Cd
 };

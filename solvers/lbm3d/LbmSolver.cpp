@@ -33,12 +33,14 @@ LbmSolver::LbmSolver(const Case& c, const Setup& setup, const parallel::SlabDeco
     const ScalarField* distance = solidDistance_ ? &*solidDistance_ : nullptr;
     lbm_ = lbm::LatticeBoltzmann::create(slabs, comm_, setup.faces, obstacles_ ? &solid_ : nullptr,
                                          setup.lattice, distance);
-    const Start start = readStart(fields, slab, setup, *lbm_, comm_);
+    const Start start = readStart(fields, slabs, setup, *lbm_, comm_);
     const MachCheck mach = checkMach(c, setup, start.fastestSpeed);
 
     run.startClock(start.time, start.step, setup.control); // deltaT from the units
     log.info("Starting from time " + run.start().name +
-             (start.fromPopulations ? " (populations)" : " (equilibrium of U and rho)"));
+             (start.fromPopulations   ? " (populations)"
+              : setup.consistentStart ? " (U and rho with the strain's non-equilibrium part)"
+                                      : " (equilibrium of U and rho)"));
     log.info(describe(setup, mach.mach));
     if (obstacles_)
         log.info(distance ? "Obstacles: interpolated bounce-back (Bouzidi, linear) on solidDistance"

@@ -484,3 +484,56 @@ TEST(LbmStreaming, InPlaceAndTwoLatticeGiveBitIdenticalPopulations) {
                 EXPECT_EQ(runs[1].bytes * 2, runs[0].bytes) << name; // one lattice instead of two
             }
 }
+
+// The consistent start (issue 20): f = f_eq(ρ, u) − w ρ τ/c_s² Q : S keeps ρ and ρu and carries
+// the Chapman–Enskog stress Σ_q c c (f − f_eq) = −2 ρ τ c_s² S, S = ½(∇u + ∇uᵀ), for both
+// lattices and both storages (FP32 stores deviations; its tolerance is float's ε times the
+// magnitudes, 1e-7; FP64's the sums' round-off, 1e-15).
+TEST(LbmInitialise, NonEquilibriumStartKeepsMomentsAndCarriesTheViscousStress) {
+    const Grid g = latticeGrid({4, 3, 2}, periodicFaces());
+    const double gradient[9] = {0.010, -0.020, 0.005, 0.030, -0.004, 0.002, -0.006, 0.001, -0.006};
+    Field<double> gradU(g, 9, 0, "gradU");
+    ScalarField rho(g, 1, 0, "rho");
+    const VectorField u = randomVelocity(g, 0.05, 7);
+    for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 3; ++j)
+            for (int i = 0; i < 4; ++i) {
+                rho(i, j, k) = 1.0 + 0.01 * (i + 2 * j - k);
+                for (int c = 0; c < 9; ++c) gradU(i, j, k, c) = gradient[c];
+            }
+    for (LatticeType l : {LatticeType::D3Q19, LatticeType::D3Q27})
+        for (Precision p : {Precision::float64, Precision::float32}) {
+            const double tol = p == Precision::float64 ? 1e-15 : 1e-7;
+            const double tau = 0.8;
+            auto consistent = LatticeBoltzmann::create(
+                g, periodicFaces(), nullptr, settingsOf(l, CollisionModel::trt, tau, {0, 0, 0}, p));
+            auto equilibrium = LatticeBoltzmann::create(
+                g, periodicFaces(), nullptr, settingsOf(l, CollisionModel::trt, tau, {0, 0, 0}, p));
+            consistent->initialise(&rho, u, &gradU);
+            equilibrium->initialise(&rho, u, nullptr);
+            const LatticeInfo L = latticeInfo(l);
+            for (int k = 0; k < 2; ++k)
+                for (int j = 0; j < 3; ++j)
+                    for (int i = 0; i < 4; ++i) {
+                        double m = 0, mu[3] = {}, pi[3][3] = {};
+                        for (int q = 0; q < L.Q; ++q) {
+                            const double f = consistent->population(q, i, j, k);
+                            const double d = f - equilibrium->population(q, i, j, k);
+                            m += f;
+                            for (int a = 0; a < 3; ++a) {
+                                mu[a] += L.c[q][a] * f;
+                                for (int b = 0; b < 3; ++b) pi[a][b] += L.c[q][a] * L.c[q][b] * d;
+                            }
+                        }
+                        EXPECT_NEAR(m, rho(i, j, k), 10 * tol);
+                        for (int a = 0; a < 3; ++a) {
+                            EXPECT_NEAR(mu[a], rho(i, j, k) * u(i, j, k, a), 10 * tol);
+                            for (int b = 0; b < 3; ++b) {
+                                const double s = 0.5 * (gradient[3 * a + b] + gradient[3 * b + a]);
+                                EXPECT_NEAR(pi[a][b], -2 * rho(i, j, k) * tau * cs2 * s, 10 * tol)
+                                    << L.name << " " << a << b;
+                            }
+                        }
+                    }
+        }
+}

@@ -28,17 +28,17 @@ Application listTimesApplication() {
         "listTimes", "The case's time directories, one per line (without 0 unless -withZero); "
                      "with -rm, removes them.");
     addTimeSelectionOptions(app);
-    app.options.add_options()("withZero", "list the time 0 too")(
-        "rm", "remove the listed time directories");
+    app.options.add_options()("withZero",
+                              "list the time 0 too")("rm", "remove the listed time directories");
     return app;
 }
 
 // The selected times; every time (possibly none) when nothing is selected.
 std::vector<io::TimeEntry> chosenTimes(const Case& c, const TimeSelection& selection,
                                        bool withZero) {
-    std::vector<io::TimeEntry> times = selection.all() ? io::listTimes(c.dir())
-                                                       : selectTimes(c.dir(), selection,
-                                                                     c.control().timePrecision);
+    std::vector<io::TimeEntry> times =
+        selection.all() ? io::listTimes(c.dir())
+                        : selectTimes(c.dir(), selection, c.control().timePrecision);
     if (!withZero) std::erase_if(times, [](const io::TimeEntry& t) { return t.value == 0.0; });
     return times;
 }
