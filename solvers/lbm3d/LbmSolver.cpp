@@ -1,8 +1,10 @@
 #include "LbmSolver.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "LbmFiles.hpp"
+#include "core/Loop.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -24,7 +26,7 @@ std::string describe(const Setup& s, double mach) {
 
 LbmSolver::LbmSolver(const Case& c, const Setup& setup, const parallel::SlabDecomposition& slabs,
                      SolverRun& run, Log& log)
-    : case_(c), setup_(setup), slabs_(slabs), run_(run), comm_(run.communicator()) {
+    : case_(c), setup_(setup), slabs_(slabs), run_(run), comm_(run.communicator()), log_(log) {
     const Grid& slab = slabs.localGrid();
     const auto fields = fieldsFile(run.start());
     obstacles_ = readSolid(fields, slab, solid_, comm_);
@@ -57,6 +59,7 @@ LbmSolver::LbmSolver(const Case& c, const Setup& setup, const parallel::SlabDeco
                  "are the same bit for bit, in half the memory); lbm3dDict streaming = twoLattice "
                  "keeps two lattices");
     if (mach.warning) log.warning(*mach.warning);
+    machWarned_ = mach.warning.has_value();
     log.info("");
 
     output_ = std::make_unique<Output>(c, setup, obstacles_, slabs, comm_);
@@ -71,7 +74,30 @@ void LbmSolver::step(double) {
         [&](const char* stage, const std::function<void()>& work) { stages().time(stage, work); });
 }
 
-void LbmSolver::sample() { d_ = output_->sample(run_.clock().time(), run_.clock().step(), *lbm_); }
+void LbmSolver::sample() {
+    d_ = output_->sample(run_.clock().time(), run_.clock().step(), *lbm_);
+    if (!machWarned_) warnOnceAboveMach(0.1);
+}
+
+// The flow may speed up past what the start and the faces promised (a body force, a start at
+// rest): the first sample whose fastest fluid node exceeds the limit says so, once, on a fresh
+// start as on a restart.
+void LbmSolver::warnOnceAboveMach(double limit) {
+    const VectorField& U = output_->U();
+    const double fastest = comm_.max(parallelMax(U.interior(), [&](int i, int j, int k) {
+        if (!lbm_->isFluid(i, j, k)) return 0.0;
+        return std::sqrt(U(i, j, k, 0) * U(i, j, k, 0) + U(i, j, k, 1) * U(i, j, k, 1) +
+                         U(i, j, k, 2) * U(i, j, k, 2));
+    }));
+    const double mach = setup_.units.mach(fastest);
+    if (!(mach > limit)) return;
+    std::ostringstream o;
+    o << "lattice Mach number " << mach << " of the flow at time " << run_.clock().time()
+      << " (step " << run_.clock().step() << ") is above " << limit
+      << ": compressibility errors of order Ma^2; a smaller deltaT (or tau) lowers it";
+    log_.warning(o.str());
+    machWarned_ = true;
+}
 
 void LbmSolver::write(const std::filesystem::path& dir, const io::FileMeta& meta) {
     writeTimeFiles(dir, meta, slabs_.localGrid(), setup_, *lbm_, obstacles_ ? &solid_ : nullptr,

@@ -35,6 +35,8 @@ public:
     std::optional<Vec3> obstacleForce() const override;
 
 private:
+    void warnOnceAboveMach(double limit);
+
     const Case& case_;
     const Setup& setup_;
     const parallel::SlabDecomposition& slabs_; // serially the whole grid
@@ -46,6 +48,8 @@ private:
     std::unique_ptr<lbm::LatticeBoltzmann> lbm_;
     std::unique_ptr<Output> output_;
     Diagnostics d_; // the last row
+    Log& log_;
+    bool machWarned_ = false; // the lattice Mach number above 0.1 was said (once per run)
 };
 
 } // namespace fieldkit::lbm3d

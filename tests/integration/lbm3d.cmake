@@ -27,3 +27,4 @@ fieldkit_integration_test(lbm3d_validation_sphere_drag_re20 lbm3d/validation_sph
 fieldkit_integration_test(lbm3d_validation_sphere_drag_re100 lbm3d/validation_sphere_drag.sh LONG TIMEOUT 7200
   ARGS 100 ENV SPHERE_OBSTACLE=bouzidi SPHERE_PRECISION=float "SPHERE_WIDTHS=3 4 6")
 fieldkit_integration_test(lbm3d_consistent_start_taylor_green lbm3d/tgv_consistent_start.sh TIMEOUT 120)
+fieldkit_integration_test(lbm3d_mach_warning_once lbm3d/mach_warning.sh TIMEOUT 60)

@@ -7,11 +7,15 @@
 // (with APIC's affine part of the angular momentum when the particles carry C, D_p from
 // pic3dDict's kernel), else from the grid velocity U (density from a rho dataset, else
 // physicalProperties' rho); vorticity from an omega dataset when there is one (adding
-// maxDivergenceOmega), else the curl of U. Writes postProcessing/fieldDiagnostics.csv (replaced
-// whole) and prints the table. Spectral curls are planned with FFTW_ESTIMATE: a solver's
+// maxDivergenceOmega), else the curl of U. Writes postProcessing/fieldDiagnostics.csv (the
+// selected times' rows added to, or replacing, the file's earlier rows: `-latestTime` keeps the
+// others) and prints the table. Spectral curls are planned with FFTW_ESTIMATE: a solver's
 // measured plans differ from them by round-off only.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -22,6 +26,7 @@
 #include "applications/Registry.hpp"
 #include "case/Case.hpp"
 #include "case/TimeSelection.hpp"
+#include "core/Error.hpp"
 #include "io/FieldFile.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/Temporaries.hpp"
@@ -98,9 +103,37 @@ bool anyHasOmega(const Case& c, const std::vector<io::TimeEntry>& times) {
     return false;
 }
 
-// postProcessing/fieldDiagnostics.csv, replaced whole: the rows go to a hidden temporary that is
-// renamed over the old file only when all are written.
-std::filesystem::path writeCsv(const Case& c, const std::vector<Sample>& samples, bool withOmega) {
+// The rows of an earlier postProcessing/fieldDiagnostics.csv (its data lines, verbatim) and
+// whether it has the omega column; none when there is no such file.
+struct EarlierRows {
+    std::vector<std::string> rows;
+    bool withOmega = false;
+};
+EarlierRows earlierRows(const std::filesystem::path& file) {
+    EarlierRows out;
+    std::ifstream in(file);
+    bool columns = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        if (!columns) {
+            columns = true;
+            out.withOmega = line.find("maxDivergenceOmega") != std::string::npos;
+            continue;
+        }
+        out.rows.push_back(line);
+    }
+    return out;
+}
+
+double rowTime(const std::string& row) { return std::strtod(row.c_str(), nullptr); }
+
+// postProcessing/fieldDiagnostics.csv with the rows of these samples added, or replacing the
+// earlier rows of the same times (at timePrecision); the other earlier rows are kept, so
+// `-latestTime` after a full pass leaves every row. Rows are sorted by time. An earlier file
+// without the omega column gets it empty (nan) when these samples have it. The file is written
+// to a hidden temporary and renamed over the old one only when complete.
+std::filesystem::path writeCsv(const Case& c, const std::vector<Sample>& samples, bool withOmega,
+                               const EarlierRows& earlier) {
     const auto target = c.postProcessing() / "fieldDiagnostics.csv";
     std::filesystem::create_directories(target.parent_path());
     const io::LiveTemporary temp(io::temporaryFor(target));
@@ -109,6 +142,36 @@ std::filesystem::path writeCsv(const Case& c, const std::vector<Sample>& samples
         DiagnosticsCsv csv(temp.path(), c.grid(), withOmega);
         for (const Sample& s : samples) csv.write(s.time, s.diagnostics);
         csv.flush();
+    }
+    std::vector<std::string> header, rows;
+    {
+        std::ifstream in(temp.path());
+        bool columns = false;
+        for (std::string line; std::getline(in, line);) {
+            if (columns) {
+                rows.push_back(line);
+                continue;
+            }
+            header.push_back(line); // comments, then the column names
+            columns = !line.empty() && line[0] != '#';
+        }
+    }
+    const int precision = c.control().timePrecision;
+    for (const std::string& row : earlier.rows) {
+        const double t = rowTime(row);
+        const bool replaced = std::any_of(samples.begin(), samples.end(), [&](const Sample& s) {
+            return sameTime(s.time, t, precision);
+        });
+        if (!replaced) rows.push_back(withOmega && !earlier.withOmega ? row + ",nan" : row);
+    }
+    std::stable_sort(rows.begin(), rows.end(), [](const std::string& a, const std::string& b) {
+        return rowTime(a) < rowTime(b);
+    });
+    {
+        std::ofstream out(temp.path(), std::ios::trunc);
+        for (const auto& line : header) out << line << '\n';
+        for (const auto& line : rows) out << line << '\n';
+        if (!out.flush()) throw RunError(temp.path().string() + ": could not write");
     }
     std::filesystem::rename(temp.path(), target);
     return target;
@@ -155,7 +218,8 @@ int main(int argc, char* argv[]) {
         std::unique_ptr<Spectral> spectral;
         if (c.grid().fullyPeriodic())
             spectral = std::make_unique<Spectral>(c.grid(), FftPlanner::estimate);
-        const bool withOmega = anyHasOmega(c, times);
+        const EarlierRows earlier = earlierRows(c.postProcessing() / "fieldDiagnostics.csv");
+        const bool withOmega = anyHasOmega(c, times) || earlier.withOmega;
 
         std::vector<Sample> samples;
         for (const auto& t : times) {
@@ -166,7 +230,7 @@ int main(int argc, char* argv[]) {
             samples.push_back(s);
         }
         printTable(samples, withOmega);
-        const auto csv = writeCsv(c, samples, withOmega);
+        const auto csv = writeCsv(c, samples, withOmega, earlier);
         log.info("");
         log.info("Wrote " + csv.string() + " (" + std::to_string(samples.size()) + " times)");
         log.end();

@@ -13,10 +13,19 @@ for run in apic:estimate pic:measure; do
   $py "$here/compare_diagnostics.py" $transfer --after 0 --min-rows 3
   $py "$here/check_xdmf.py" $transfer
 done
-# -time selects the rows.
+# -time selects the times computed; their rows are added to the file or replace its rows of the
+# same times, and the other rows stay (issue 19: -latestTime never discards the others).
+csv=apic/postProcessing/fieldDiagnostics.csv
+data_rows() { grep -v '^#' "$csv" | tail -n +2; }
+cp "$csv" full.csv
+rm "$csv"
 "$FIELDKIT_BIN/fieldDiagnostics" -case apic -time '0.04:0.08' >/dev/null
-rows=$(grep -vc '^#' apic/postProcessing/fieldDiagnostics.csv)
-[ "$rows" -eq 3 ] || fail "-time '0.04:0.08' gave $((rows - 1)) rows, expected 2"
+[ "$(data_rows | wc -l)" -eq 2 ] || fail "-time '0.04:0.08' on no file gave $(data_rows | wc -l) rows, expected 2"
 "$FIELDKIT_BIN/fieldDiagnostics" -case apic -latestTime >/dev/null
-$py "$here/compare_diagnostics.py" apic --after 0 --min-rows 1
+[ "$(data_rows | wc -l)" -eq 3 ] || fail "-latestTime after two rows left $(data_rows | wc -l), expected 3"
+"$FIELDKIT_BIN/fieldDiagnostics" -case apic -time ':0.01' >/dev/null
+cmp -s "$csv" full.csv || fail "the rows added one selection at a time differ from one full pass"
+"$FIELDKIT_BIN/fieldDiagnostics" -case apic -latestTime >/dev/null
+cmp -s "$csv" full.csv || fail "-latestTime after a full pass changed the file"
+$py "$here/compare_diagnostics.py" apic --after 0 --min-rows 3
 echo "fielddiagnostics_pic3d: ok"
