@@ -34,7 +34,7 @@ endif()
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_library(FFTW3_THREADS_LIB fftw3_threads REQUIRED)
 find_library(FFTW3_MPI_LIB fftw3_mpi REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOGeometry FiltersCore)
 # hypre (libhypre-dev, the OpenMPI build) ships neither a CMake package nor a pkg-config file.
 find_path(HYPRE_INCLUDE_DIR HYPRE_struct_ls.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)

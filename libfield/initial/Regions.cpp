@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/Loop.hpp"
+#include "initial/SurfaceMesh.hpp"
 
 namespace fieldkit {
 
@@ -19,6 +20,7 @@ bool Region::contains(const Vec3& x) const {
         if (length && std::abs(along) > *length / 2) return false;
         return (d - along * axis).squaredNorm() <= radius * radius;
     }
+    case RegionShape::stl: return surface->signedDistance(x) < 0;
     }
     return false;
 }
@@ -42,6 +44,7 @@ double Region::signedDistance(const Vec3& x) const {
         if (!length) return radial - radius;
         return boxDistance(Eigen::Array2d(radial, along), Eigen::Array2d(radius, *length / 2));
     }
+    case RegionShape::stl: return surface->signedDistance(x);
     }
     return 0;
 }

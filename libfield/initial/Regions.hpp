@@ -1,10 +1,12 @@
 #pragma once
-// The [region.NAME] sections of setFieldsDict: a box, sphere or cylinder that sets, inside it,
+// The [region.NAME] sections of setFieldsDict: a box, sphere, cylinder or closed STL surface
+// (SurfaceMesh.hpp) that sets, inside it,
 // the velocity, the lbm3d solid mask and whether pic3d seeds particles there. Regions apply in
 // file order (a later one wins where they overlap); a cell is inside when its centre is, a
 // particle when its cell is. Shapes are not wrapped across periodic faces.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,7 +16,9 @@
 
 namespace fieldkit {
 
-enum class RegionShape { box, sphere, cylinder };
+enum class RegionShape { box, sphere, cylinder, stl };
+
+class SurfaceMesh;
 
 struct Region {
     std::string name;
@@ -24,6 +28,7 @@ struct Region {
     double radius = 0;                           // sphere, cylinder
     Vec3 axis = Vec3::UnitZ();                   // cylinder, unit length
     std::optional<double> length;                // cylinder; infinite along its axis without
+    std::shared_ptr<const SurfaceMesh> surface;  // stl: the placed, closed surface
     std::optional<Vec3> U;
     std::optional<bool> solid;
     std::optional<bool> seedParticles;

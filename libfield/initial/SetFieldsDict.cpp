@@ -1,5 +1,7 @@
 #include "initial/SetFieldsDict.hpp"
 
+#include "initial/SurfaceMesh.hpp"
+
 #include <algorithm>
 #include <map>
 
@@ -27,8 +29,14 @@ const std::map<std::string, std::vector<std::string>> keysOfShape{
     {"box", {"min", "max"}},
     {"sphere", {"centre", "radius"}},
     {"cylinder", {"centre", "axis", "radius", "length"}},
+    {"stl", {"file", "scale", "translate", "rotate"}},
 };
-const std::vector<std::string> shapeKeys{"min", "max", "centre", "radius", "axis", "length"};
+const std::vector<std::string> shapeKeys{"min",    "max",  "centre", "radius",    "axis",
+                                         "length", "file", "scale",  "translate", "rotate"};
+// Keys a shape may leave out.
+bool optionalShapeKey(const std::string& key) {
+    return key == "length" || key == "scale" || key == "translate" || key == "rotate";
+}
 
 std::string joined(const std::vector<std::string>& words) {
     std::string out;
@@ -107,25 +115,39 @@ bool marksACell(const Region& r, const Grid& g) {
     return false;
 }
 
-Region readRegion(const Dictionary& d, const std::string& name) {
+Region readRegion(const Dictionary& d, const std::string& name,
+                  const std::filesystem::path& caseDir) {
     const std::string s = "region." + name + ".";
     Region r;
     r.name = name;
     const std::string shape = d.get<std::string>(s + "shape");
-    r.shape = shape == "box"      ? RegionShape::box
-              : shape == "sphere" ? RegionShape::sphere
-                                  : RegionShape::cylinder;
+    r.shape = shape == "box"        ? RegionShape::box
+              : shape == "sphere"   ? RegionShape::sphere
+              : shape == "cylinder" ? RegionShape::cylinder
+                                    : RegionShape::stl;
     const auto& own = keysOfShape.at(shape);
     for (const auto& key : shapeKeys) {
         const bool mine = std::find(own.begin(), own.end(), key) != own.end();
         if (d.isSet(s + key) && !mine)
             throw d.error(s + key, "only the keys of shape = " + shape + ": " + joined(own));
-        if (!d.isSet(s + key) && mine && key != "length")
+        if (!d.isSet(s + key) && mine && !optionalShapeKey(key))
             throw d.error(s + "shape", "the key '" + key + "' in [region." + name +
                                            "] as well (shape = " + shape + " needs " + joined(own) +
                                            ")");
     }
-    if (r.shape == RegionShape::box) {
+    if (r.shape == RegionShape::stl) {
+        SurfaceMesh::Placement placement;
+        placement.scale = d.get<double>(s + "scale");
+        placement.translate = d.get<Vec3>(s + "translate");
+        placement.rotateDegrees = d.get<Vec3>(s + "rotate");
+        std::filesystem::path file = d.get<std::string>(s + "file");
+        if (file.is_relative()) file = caseDir / file;
+        try {
+            r.surface = SurfaceMesh::read(file, placement);
+        } catch (const std::invalid_argument& e) {
+            throw d.error(s + "file", std::string("a closed surface in an STL file: ") + e.what());
+        }
+    } else if (r.shape == RegionShape::box) {
         r.min = d.get<Vec3>(s + "min");
         r.max = d.get<Vec3>(s + "max");
         if (!(r.min.array() <= r.max.array()).all())
@@ -187,7 +209,7 @@ DictionarySchema setFieldsDictSchema(const std::vector<std::string>& rings,
     }
     for (const auto& name : regions) {
         const std::string r = "region." + name + ".";
-        s.choice(r + "shape", {"box", "sphere", "cylinder"}, "", "the region's shape");
+        s.choice(r + "shape", {"box", "sphere", "cylinder", "stl"}, "", "the region's shape");
         s.optionalNoDefault<Vec3>(r + "min", "box: lower corner");
         s.optionalNoDefault<Vec3>(r + "max", "box: upper corner");
         s.optionalNoDefault<Vec3>(r + "centre", "sphere, cylinder: centre (cylinder: mid-point)");
@@ -195,6 +217,13 @@ DictionarySchema setFieldsDictSchema(const std::vector<std::string>& rings,
         s.optionalNoDefault<Vec3>(r + "axis", "cylinder: axis direction");
         s.optionalNoDefault<double>(r + "length", "cylinder: length (infinite when absent)",
                                     positive());
+        s.optionalNoDefault<std::string>(
+            r + "file", "stl: the surface (ASCII or binary STL, closed), relative to the case");
+        s.optional<double>(r + "scale", 1.0, "stl: factor on the file's coordinates (first)",
+                           positive());
+        s.optional<Vec3>(r + "rotate", Vec3::Zero(),
+                         "stl: rotations about x, y, z in degrees, in that order (second)");
+        s.optional<Vec3>(r + "translate", Vec3::Zero(), "stl: shift (last)");
         s.optionalNoDefault<Vec3>(r + "U", "velocity inside the region");
         s.optionalNoDefault<bool>(r + "solid",
                                   "obstacle cells inside the region (solvers with obstacles)");
@@ -228,7 +257,7 @@ SetFieldsDict readSetFieldsDict(const Case& c) {
     for (const auto& name : rings)
         spec.initial.rings.push_back(readRing(d, name, grid, out.warnings));
     for (const auto& name : regions) {
-        spec.regions.push_back(readRegion(d, name));
+        spec.regions.push_back(readRegion(d, name, c.dir()));
         if (!marksACell(spec.regions.back(), grid))
             throw d.error("region." + name + ".shape",
                           "a region containing at least one cell centre: [region." + name +

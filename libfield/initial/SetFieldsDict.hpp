@@ -24,10 +24,15 @@
 //   centre = (box centre), axis = 0 0 1 (the ring's normal; it moves along it for Γ > 0)
 //
 //   [region.NAME]           zero or more, applied in file order (a later one wins)
-//   shape = box | sphere | cylinder                       (required)
+//   shape = box | sphere | cylinder | stl                 (required)
 //   min, max                box: the corners (a cell is inside when its centre is)
 //   centre, radius          sphere; cylinder: its mid-point and radius
 //   axis, length            cylinder: its direction; infinite along it without length
+//   file                    stl: a closed surface, ASCII or binary STL, relative to the case
+//                           (e.g. constant/geometry/body.stl); inside where its signed
+//                           distance (VTK, exact to the triangles) is negative
+//   scale = 1, rotate = 0 0 0 (degrees about x, then y, then z), translate = 0 0 0:
+//                           stl: its placement, in that order
 //   U = ...                 the velocity inside
 //   solid = true|false      obstacle cells (U = 0 there)
 //   seedParticles = true|false   whether particles are seeded inside
