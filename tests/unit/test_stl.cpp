@@ -31,8 +31,8 @@ using Triangle = std::array<Vec3, 3>;
 // vertices rounded to float as an STL file holds them; outward-wound.
 std::vector<Triangle> icosphere(const Vec3& centre, double radius, int levels) {
     const double t = (1 + std::sqrt(5.0)) / 2;
-    std::vector<Vec3> v{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                        {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<Vec3> v{{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                        {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
     std::vector<std::array<int, 3>> f{{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
@@ -186,7 +186,8 @@ TEST(StlRegion, SignedDistanceIsTheExactDistanceToTheTriangles) {
     for (int n = 0; n < 150; ++n) {
         // Points from the centre out to beyond the box, on scattered directions.
         const double r = 0.6 * R * (n % 30) / 15.0 + 0.001;
-        const Vec3 dir3 = Vec3(std::sin(1.7 * n), std::cos(2.3 * n), std::sin(0.9 * n + 1)).normalized();
+        const Vec3 dir3 =
+            Vec3(std::sin(1.7 * n), std::cos(2.3 * n), std::sin(0.9 * n + 1)).normalized();
         const Vec3 x = c + r * dir3;
         const double d = mesh->signedDistance(x);
         EXPECT_NEAR(std::abs(d), bruteForceDistance(x, triangles), 1e-9 * dx) << "r = " << r;
@@ -210,10 +211,10 @@ TEST(StlRegion, PlacementMovesTheSurface) {
     placement.translate = Vec3(1, 2, 3);
     const auto moved = SurfaceMesh::read(dir.path / "s.stl", placement);
     const Vec3 r = placement.rotateDegrees * (M_PI / 180);
-    const Eigen::Matrix3d rot = (Eigen::AngleAxisd(r[2], Vec3::UnitZ()) *
-                                 Eigen::AngleAxisd(r[1], Vec3::UnitY()) *
-                                 Eigen::AngleAxisd(r[0], Vec3::UnitX()))
-                                    .toRotationMatrix();
+    const Eigen::Matrix3d rot =
+        (Eigen::AngleAxisd(r[2], Vec3::UnitZ()) * Eigen::AngleAxisd(r[1], Vec3::UnitY()) *
+         Eigen::AngleAxisd(r[0], Vec3::UnitX()))
+            .toRotationMatrix();
     for (int n = 0; n < 40; ++n) {
         const Vec3 x(0.4 * std::sin(n), 0.3 * std::cos(1.3 * n), 0.35 * std::sin(0.7 * n));
         const Vec3 y = rot * (2 * x) + placement.translate;
@@ -230,7 +231,8 @@ TEST(StlRegion, AsciiAndBinaryFilesGiveTheSameRegion) {
     const auto b = SurfaceMesh::read(dir.path / "b.stl", {});
     EXPECT_EQ(a->triangles(), b->triangles());
     for (int n = 0; n < 100; ++n) {
-        const Vec3 x(0.5 + 0.4 * std::sin(n), 0.5 + 0.4 * std::cos(1.7 * n), 0.5 + 0.4 * std::sin(2.9 * n));
+        const Vec3 x(0.5 + 0.4 * std::sin(n), 0.5 + 0.4 * std::cos(1.7 * n),
+                     0.5 + 0.4 * std::sin(2.9 * n));
         EXPECT_EQ(a->signedDistance(x) < 0, b->signedDistance(x) < 0);
         EXPECT_NEAR(a->signedDistance(x), b->signedDistance(x), 1e-12);
     }
