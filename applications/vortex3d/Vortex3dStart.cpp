@@ -37,6 +37,7 @@ SolverApplication describeVortex3d() {
     SolverApplication a;
     a.name = "vortex3d";
     a.dictionary = vortex3dDictSchema;
+    a.vorticityIsState = true;
     a.startState = [](const Case& c, const SetFieldsSpec& spec, Spectral* spectral) {
         return vortex3dStartState(spec, c.grid(), c.physics().rho, spectral);
     };

@@ -1,2 +1,2 @@
-target_sources(field PRIVATE Case.cpp CommandLine.cpp Dictionary.cpp
+target_sources(field PRIVATE Case.cpp CommandLine.cpp Dictionary.cpp FunctionsDict.cpp
                              TimeSelection.cpp)

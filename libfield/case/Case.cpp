@@ -69,7 +69,11 @@ Case::Case(const CommandLine& commandLine, const std::string& application)
     if (!std::filesystem::is_directory(dir_))
         throw InputError(dir_.string() +
                          ": no such case directory; expected a directory with system/controlDict");
-    controlDict_ = read(controlDictSchema(commandLine.applications));
+    const std::vector<std::string> functionSections =
+        functionNames(dir_ / "system" / "controlDict");
+    DictionarySchema control = controlDictSchema(commandLine.applications);
+    addFunctionKeys(control, functionSections);
+    controlDict_ = read(control);
     meshDict_ = read(meshDictSchema());
     const Dictionary physical = read(physicalPropertiesSchema(), true);
 
@@ -121,6 +125,8 @@ Case::Case(const CommandLine& commandLine, const std::string& application)
                                               "not a plane: give the axis more cells, or "
                                               "periodic faces"));
     grid_ = Grid(cells, meshDict_.get<Vec3>("origin"), meshDict_.get<Vec3>("length"), faces);
+
+    functions_ = readFunctionSpecs(controlDict_, functionSections, dir_, grid_);
 
     physics_.nu = physical.get<double>("nu");
     physics_.rho = physical.get<double>("rho");

@@ -8,6 +8,7 @@
 
 #include "case/CommandLine.hpp"
 #include "case/Dictionary.hpp"
+#include "case/FunctionsDict.hpp"
 #include "core/Grid.hpp"
 
 namespace fieldkit {
@@ -54,6 +55,8 @@ public:
     const PhysicalProperties& physics() const { return physics_; }
     const Dictionary& controlDict() const { return controlDict_; }
     const Dictionary& meshDict() const { return meshDict_; }
+    // controlDict's [functions.NAME] sections, in the file's order.
+    const std::vector<FunctionSpec>& functions() const { return functions_; }
 
     // Reads another dictionary of the case with the command line's overrides.
     Dictionary read(const DictionarySchema& schema, bool allowMissing = false) const;
@@ -72,6 +75,7 @@ private:
     ControlSettings control_;
     Grid grid_;
     PhysicalProperties physics_;
+    std::vector<FunctionSpec> functions_;
 };
 
 } // namespace fieldkit

@@ -168,6 +168,17 @@ void centralCurl(const VectorField& u, VectorField& omega) {
     });
 }
 
+void centralGradient(const VectorField& u, Field<double>& gradU) {
+    const Grid& g = u.grid();
+    const auto view = u.view();
+    auto out = gradU.view();
+    parallelFor(u.interior(), [&](int i, int j, int k) {
+        for (int c = 0; c < 3; ++c)
+            for (int a = 0; a < 3; ++a)
+                out(i, j, k, 3 * c + a) = centralDerivative(view, g, c, a, i, j, k);
+    });
+}
+
 void vorticityOf(const VectorField& U, VectorField& omega, Spectral* spectral) {
     const Grid& g = U.grid();
     if (!g.fullyPeriodic()) {

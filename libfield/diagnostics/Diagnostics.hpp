@@ -81,6 +81,8 @@ double helicityOf(const VectorField& U, const VectorField& omega); // ⟨u·ω�
 double maxCentralDivergence(const VectorField& v);
 // ∇×u by the same central differences (for grids with walls, where no FFT applies).
 void centralCurl(const VectorField& u, VectorField& omega);
+// ∇u by the same central differences: component 3 i + j = ∂u_i/∂x_j (GradientField's layout).
+void centralGradient(const VectorField& u, Field<double>& gradU);
 // The vorticity METHODS §6 uses: spectral curl on a fully periodic grid, central elsewhere.
 void vorticityOf(const VectorField& U, VectorField& omega, Spectral* spectral);
 

@@ -29,6 +29,10 @@ struct SolverApplication {
     // fieldDiagnostics: the transfer kernel of particles that carry APIC's C (empty: its
     // particles carry none).
     std::function<KernelType(const Case&)> affineKernel;
+    // Whether its fields.h5 holds the vorticity omega as state (vortex3d); for the others an
+    // omega dataset is a function object's derived field, which fieldDiagnostics does not read
+    // (its columns come from U whatever a time holds).
+    bool vorticityIsState = false;
 };
 
 } // namespace fieldkit

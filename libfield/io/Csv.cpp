@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -75,6 +76,23 @@ std::string commentBlock(const std::vector<std::string>& comments) {
 
 bool keepTime(double t, double T) {
     return t <= T || std::abs(t - T) <= 1e-12 * std::max(std::abs(t), std::abs(T));
+}
+
+// The time a folder's name is (a whole number in the %g style of time names), if it is one.
+std::optional<double> timeOfName(const std::string& name) {
+    double t = 0;
+    const auto [end, err] = std::from_chars(name.data(), name.data() + name.size(), t);
+    if (err != std::errc() || end != name.data() + name.size() || !std::isfinite(t))
+        return std::nullopt;
+    return t;
+}
+
+// Whether the CSV's header (its first line not a comment) begins with the column time.
+bool startsWithTimeColumn(const fs::path& csv) {
+    std::ifstream in(csv);
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] != '#') return line.rfind("time", 0) == 0;
+    return true;
 }
 
 } // namespace
@@ -168,6 +186,73 @@ void truncateCsvAfter(const fs::path& csv, double T) {
     if (kept.size() != text.size()) atomicWriteFile(csv, kept);
 }
 
+void mergeCsvRows(const fs::path& csv, const std::vector<std::string>& columns,
+                  const std::vector<std::string>& commentLines,
+                  const std::vector<std::vector<double>>& rows) {
+    std::string header;
+    for (const auto& c : columns) {
+        if (!header.empty()) header += ',';
+        header += c;
+    }
+    std::string head;
+    std::vector<std::pair<double, std::string>> lines; // (time, row)
+    if (fs::exists(csv)) {
+        const std::string text = readWholeFile(csv);
+        bool headerSeen = false;
+        for (std::size_t start = 0; start < text.size();) {
+            std::size_t nl = text.find('\n', start);
+            if (nl == std::string::npos) break;
+            const std::string line = text.substr(start, nl - start);
+            start = nl + 1;
+            if (line.empty() || line[0] == '#' || !headerSeen) {
+                if (!line.empty() && line[0] != '#') {
+                    headerSeen = true;
+                    if (line != header)
+                        throw InputError(csv.string() + ": its columns '" + printable(line) +
+                                         "' are not '" + header +
+                                         "' (remove the file, or give the function another name)");
+                }
+                head += line + "\n";
+                continue;
+            }
+            double t = 0;
+            const auto [ptr, ec] = std::from_chars(line.data(), line.data() + line.size(), t);
+            if (ec != std::errc())
+                throw InputError(csv.string() + ": a row whose first column is not the time");
+            (void)ptr;
+            lines.emplace_back(t, line);
+        }
+    }
+    if (head.empty()) {
+        for (const auto& c : commentLines) head += "# " + c + "\n";
+        head += header + "\n";
+    }
+    for (const auto& row : rows) {
+        if (row.size() != columns.size())
+            throw std::invalid_argument("mergeCsvRows: a row of " + std::to_string(row.size()) +
+                                        " values for " + std::to_string(columns.size()) +
+                                        " columns");
+        const double t = row.front();
+        std::erase_if(lines, [&](const auto& l) {
+            return std::abs(l.first - t) <= 1e-12 * std::max(std::abs(l.first), std::abs(t));
+        });
+        std::string text;
+        char buf[32];
+        for (double v : row) {
+            std::snprintf(buf, sizeof buf, "%.17g", v);
+            if (!text.empty()) text += ',';
+            text += buf;
+        }
+        lines.emplace_back(t, text);
+    }
+    std::stable_sort(lines.begin(), lines.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::string out = head;
+    for (const auto& l : lines) out += l.second + "\n";
+    fs::create_directories(csv.parent_path());
+    atomicWriteFile(csv, out);
+}
+
 void truncatePostProcessing(const fs::path& caseDir, double T) {
     const fs::path post = caseDir / "postProcessing";
     if (!fs::is_directory(post)) return;
@@ -183,7 +268,21 @@ void truncatePostProcessing(const fs::path& caseDir, double T) {
     }
     if (ec) throw InputError(post.string() + ": cannot list directory (" + ec.message() + ")");
     std::sort(files.begin(), files.end());
-    for (const auto& f : files) truncateCsvAfter(f, T);
+    for (const auto& f : files) {
+        // A sampled set (function objects' lines: postProcessing/NAME/<time>/FIELD.csv, rows
+        // along the set, not in time) goes whole when its folder's time does; the name is
+        // rounded to timePrecision, so the folder of the start time stays.
+        const auto folderTime = timeOfName(f.parent_path().filename().string());
+        if (folderTime && f.parent_path().parent_path() != post && !startsWithTimeColumn(f)) {
+            if (*folderTime > T + 1e-9 * std::max(1.0, std::abs(T))) {
+                fs::remove(f, ec);
+                if (ec) throw RunError(f.string() + ": cannot remove (" + ec.message() + ")");
+                if (fs::is_empty(f.parent_path(), ec)) fs::remove(f.parent_path(), ec);
+            }
+            continue;
+        }
+        truncateCsvAfter(f, T);
+    }
 }
 
 } // namespace fieldkit::io

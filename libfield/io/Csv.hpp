@@ -42,7 +42,19 @@ private:
 // the replaced file). InputError for an unreadable file or a row whose time is not a number.
 void truncateCsvAfter(const std::filesystem::path& csv, double T);
 
-// truncateCsvAfter(f, T) for every postProcessing/**/*.csv of the case (hidden files skipped).
+// Adds rows (one value per column, the time first) to a time-series CSV written as CsvWriter
+// writes it, replacing the rows of the same times (to 1e-12 relative) and keeping the others,
+// in time order; a new file gets the comment lines and the header. Written atomically. For
+// utilities that compute rows of stored times (postProcess). InputError for a file with other
+// columns.
+void mergeCsvRows(const std::filesystem::path& csv, const std::vector<std::string>& columns,
+                  const std::vector<std::string>& commentLines,
+                  const std::vector<std::vector<double>>& rows);
+
+// truncateCsvAfter(f, T) for every postProcessing/**/*.csv of the case (hidden files skipped),
+// except a sampled set's (in a folder below postProcessing/NAME/ named by a time, its first
+// column not `time`: rows along a line, written at that time), which is removed when its time
+// is after T and kept as it is otherwise.
 void truncatePostProcessing(const std::filesystem::path& caseDir, double T);
 
 } // namespace fieldkit::io

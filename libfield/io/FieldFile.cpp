@@ -38,7 +38,26 @@ struct FieldFileWriter::Impl {
     Grid grid;
     h5::Handle file;
     parallel::Communicator comm = parallel::Communicator::serial();
+    bool appending = false; // opened by append(): same-named datasets are replaced
 };
+
+FieldFileWriter::FieldFileWriter() : impl_(std::make_unique<Impl>()) {}
+
+FieldFileWriter FieldFileWriter::append(const fs::path& path, const Grid& grid,
+                                        const parallel::Communicator& comm) {
+    {
+        const FieldFileReader check(path, grid); // the grid it was written on
+    }
+    FieldFileWriter w;
+    w.impl_->path = path;
+    w.impl_->ctx = {path.string(), false};
+    w.impl_->grid = grid;
+    w.impl_->comm = comm;
+    w.impl_->appending = true;
+    w.impl_->file = comm.isParallel() ? h5::openParallelFileForWriting(path, comm)
+                                      : h5::openFileForWriting(path);
+    return w;
+}
 
 FieldFileWriter::FieldFileWriter(const fs::path& path, const Grid& grid, const FileMeta& meta,
                                  const parallel::Communicator& comm)
@@ -77,6 +96,9 @@ void FieldFileWriter::writeField(const std::string& name, const Field<T>& field,
     const void* data =
         l.packed ? static_cast<const void*>(packed.data()) : static_cast<const void*>(field.data());
     if (m.comm.isParallel()) beforeCollectiveWrite(m.path, m.comm);
+    if (m.appending && H5Lexists(m.file.get(), name.c_str(), H5P_DEFAULT) > 0 &&
+        H5Ldelete(m.file.get(), name.c_str(), H5P_DEFAULT) < 0)
+        m.ctx.fail("dataset '" + name + "': cannot replace");
     h5::Handle dataset = h5::createDataset(m.file.get(), m.ctx, name, type, l.fileDims);
     h5::Handle fileSpace = h5::selectBlock(l.fileDims, l.fileStart, l.fileCount);
     h5::Handle memSpace = h5::selectBlock(l.memDims, l.memStart, l.memCount);

@@ -41,6 +41,11 @@ public:
     // file (and dataset), as do all writes below.
     FieldFileWriter(const std::filesystem::path& path, const Grid& grid, const FileMeta& meta,
                     const parallel::Communicator& comm = parallel::Communicator::serial());
+    // Opens an existing fields.h5 of `grid` to add datasets (function objects' derived fields);
+    // a dataset written under a name the file has replaces it. Collective when comm is parallel.
+    static FieldFileWriter
+    append(const std::filesystem::path& path, const Grid& grid,
+           const parallel::Communicator& comm = parallel::Communicator::serial());
     ~FieldFileWriter(); // closes if close() was not called, ignoring errors
     FieldFileWriter(FieldFileWriter&&) noexcept;
     FieldFileWriter& operator=(FieldFileWriter&&) noexcept;
@@ -70,6 +75,7 @@ public:
     const std::filesystem::path& path() const;
 
 private:
+    FieldFileWriter();
     struct Impl;
     template <class T>
     void writeField(const std::string& name, const Field<T>& field, bool componentMajor);

@@ -137,6 +137,14 @@ Handle openFile(const fs::path& path) {
                    "cannot be opened as HDF5 (damaged or truncated?)");
 }
 
+Handle openFileForWriting(const fs::path& path) {
+    openFile(path); // the checks and messages of a read
+    const Context ctx{path.string(), false};
+    Handle fapl = fileAccess(ctx);
+    return checked(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose, ctx,
+                   "cannot be opened for writing");
+}
+
 void checkName(const std::string& name) {
     if (name.empty() || name == "." || name.find('/') != std::string::npos)
         throw std::invalid_argument("HDF5 dataset name '" + name +

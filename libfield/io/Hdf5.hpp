@@ -98,6 +98,8 @@ ElementType elementType<std::uint8_t>();
 Handle createFile(const std::filesystem::path& path);
 // Checks the path names an HDF5 file (signature at offset 0) before libhdf5 parses it.
 Handle openFile(const std::filesystem::path& path);
+// The same file opened to add datasets (read-write).
+Handle openFileForWriting(const std::filesystem::path& path);
 
 void writeMeta(hid_t file, const Context& ctx, const Grid& grid, const FileMeta& meta);
 // Reads time, step and solver, and checks cells, origin and spacing against `expected`.

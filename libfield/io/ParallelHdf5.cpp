@@ -19,6 +19,20 @@ Handle createParallelFile(const std::filesystem::path& path, const parallel::Com
                    "cannot create HDF5 file (MPI-IO)");
 }
 
+Handle openParallelFileForWriting(const std::filesystem::path& path,
+                                  const parallel::Communicator& comm) {
+    const Context ctx{path.string(), false};
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    Handle fapl = checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, ctx, "cannot create HDF5 fapl");
+    checked(H5Pset_fapl_mpio(fapl.get(), comm.comm(), MPI_INFO_NULL), ctx,
+            "cannot set the MPI-IO driver");
+    checked(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), ctx,
+            "cannot set HDF5 format bounds");
+    checked(H5Pset_coll_metadata_write(fapl.get(), true), ctx, "cannot set collective metadata");
+    return checked(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose, ctx,
+                   "cannot be opened for writing (MPI-IO)");
+}
+
 Handle collectiveTransfer(const Context& ctx) {
     Handle dxpl = checked(H5Pcreate(H5P_DATASET_XFER), H5Pclose, ctx, "cannot create HDF5 dxpl");
     checked(H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE), ctx,

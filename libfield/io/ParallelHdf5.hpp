@@ -9,6 +9,9 @@ namespace fieldkit::io::h5 {
 
 // Collective H5Fcreate (truncating) with the MPI-IO driver on comm.
 Handle createParallelFile(const std::filesystem::path& path, const parallel::Communicator& comm);
+// Collective H5Fopen (read-write) of an existing file with the MPI-IO driver on comm.
+Handle openParallelFileForWriting(const std::filesystem::path& path,
+                                  const parallel::Communicator& comm);
 // A transfer property list with H5FD_MPIO_COLLECTIVE (filters need collective transfers).
 Handle collectiveTransfer(const Context& ctx);
 // H5Dwrite with the collective list; a rank with nothing to write passes empty selections.

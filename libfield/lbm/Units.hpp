@@ -34,6 +34,10 @@ public:
     double densityFromPressure(double p) const {
         return 1.0 + 3.0 * p / (rho0_ * (dx_ / dt_) * (dx_ / dt_));
     }
+    // Its inverse for a physical density: p = (ρ − ρ0) c_s² with c_s² = (Δx/Δt)²/3 (physical).
+    double pressureFromDensity(double rho) const {
+        return (rho - rho0_) * (dx_ / dt_) * (dx_ / dt_) / 3.0;
+    }
     double densityToLattice(double rho) const { return rho / rho0_; }
     double densityToPhysical(double rho) const { return rho * rho0_; }
     double stressToPhysical(double s) const { return s * rho0_ * (dx_ / dt_) * (dx_ / dt_); }

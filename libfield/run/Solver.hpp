@@ -11,6 +11,7 @@
 
 #include "core/Field.hpp"
 #include "core/Vec3.hpp"
+#include "functions/FunctionObjects.hpp"
 #include "io/FileMeta.hpp"
 #include "run/SolverRun.hpp"
 #include "run/StageTimes.hpp"
@@ -52,6 +53,9 @@ public:
         return nullptr;
     }
     virtual std::optional<Vec3> obstacleForce() const { return std::nullopt; }
+    // Brings what field() returns to the time just reached, at a step without a sample (lbm3d
+    // derives U, rho and p from its populations when it samples).
+    virtual void updateFields() {}
 
     StageTimes& stages() { return stages_; }
     const StageTimes& stages() const { return stages_; }
@@ -60,9 +64,10 @@ private:
     StageTimes stages_;
 };
 
-// Steps the solver from the clock's start to its end (or a signal), then ends the log with the
-// solver's closing line and the stages' shares of the step time. The clock must have been
-// started (SolverRun::startClock).
-void runTimeLoop(SolverRun& run, Solver& solver);
+// Steps the solver from the clock's start to its end (or a signal), with the case's function
+// objects (sampled after the steps they are due at, written into each time directory), then ends
+// the log with the solver's closing line and the stages' shares of the step time. The clock must
+// have been started (SolverRun::startClock).
+void runTimeLoop(SolverRun& run, Solver& solver, FunctionObjects& functions);
 
 } // namespace fieldkit

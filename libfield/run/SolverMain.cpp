@@ -25,7 +25,11 @@ int solverMain(int argc, char* argv[], const Application& app, const SolverSetup
                        omp_get_max_threads());
             SolverRun run(c, app.name, log, comm);
             const std::unique_ptr<Solver> solver = makeSolver(slabs, run, log);
-            runTimeLoop(run, *solver);
+            FunctionObjects functions(
+                c, c.functions(), slabs, comm,
+                [&](std::string_view field) { return solver->field(field); }, run.clock().time());
+            for (const auto& line : functions.describe()) log.info("Function object " + line);
+            runTimeLoop(run, *solver, functions);
             return 0;
         });
     });

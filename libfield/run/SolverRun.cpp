@@ -115,6 +115,7 @@ void SolverRun::writeTimeFiles(const FileWriter& writeFiles) {
                    ", that of the time " + io::timeName(namedTimes_.at(rounded), 17) +
                    " (more digits, OpenFOAM's rule)");
     io::TimeDirectoryWriter dir(case_->dir(), name, comm_);
+    writingName_ = name;
     writeFiles(dir.path(), metaNow());
     dir.commit();
     parallel::onRootThenShare(comm_, [&] { writeXdmfIndex(case_->dir(), case_->grid()); });

@@ -59,6 +59,8 @@ public:
     using FileWriter =
         std::function<void(const std::filesystem::path& dir, const io::FileMeta& meta)>;
     void writeTime(const FileWriter& writeFiles);
+    // The name of the time directory writeTime is writing (for files elsewhere named by it).
+    const std::string& writingName() const { return writingName_; }
 
     // Whether SIGINT/SIGTERM asked the run to stop: read once per step, after the step, so every
     // rank (or-ed over the ranks: collective when parallel) stops after the same step.
@@ -90,6 +92,7 @@ private:
     std::unique_ptr<TimeControl> clock_;
     std::map<std::string, double> namedTimes_; // the start's and this run's directory names
     std::string lastName_;                     // of the last time written
+    std::string writingName_;                  // of the time being written
     // The time loop's clocks, from startClock: wall and process CPU time, and the part of
     // both spent in writeTime, for finish's "Time loop" line (what scripts/scaling reads).
     std::int64_t startStep_ = 0;

@@ -6,10 +6,16 @@
 
 namespace fieldkit {
 
-void runTimeLoop(SolverRun& run, Solver& solver) {
+void runTimeLoop(SolverRun& run, Solver& solver, FunctionObjects& functions) {
     TimeControl& clock = run.clock();
     const auto loopStart = std::chrono::steady_clock::now();
     std::int64_t steps = 0;
+    const auto state = [&] {
+        return FunctionState{clock.time(), clock.step(),
+                             [&](std::string_view name) { return solver.field(name); }};
+    };
+    // A fresh start's first rows (a restart has them from the run it continues).
+    if (!run.restarted()) functions.sample(state(), true);
     run.beginLoop();
     while (clock.running()) {
         const double dt = clock.deltaT(solver.maxDeltaT());
@@ -19,11 +25,18 @@ void runTimeLoop(SolverRun& run, Solver& solver) {
         // served by the next.
         const bool stopping = run.stopRequested();
         const bool writeNow = clock.advance(dt) || stopping;
-        if (writeNow || clock.step() % solver.diagnosticsInterval() == 0) solver.sample();
+        const bool sampled = writeNow || clock.step() % solver.diagnosticsInterval() == 0;
+        if (sampled) solver.sample();
+        if (functions.sampleDue(clock.step(), clock.time())) {
+            if (!sampled) solver.updateFields();
+            functions.sample(state());
+        }
         if (writeNow) {
             solver.flush();
+            functions.flush();
             run.writeTime([&](const std::filesystem::path& dir, const io::FileMeta& meta) {
                 solver.write(dir, meta);
+                functions.write(dir, run.writingName(), state());
             });
         }
         run.reportStep(solver.summary(dt), writeNow);

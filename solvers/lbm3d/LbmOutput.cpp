@@ -21,7 +21,8 @@ std::vector<std::string> forceColumns(const Setup& s) {
 Output::Output(const Case& c, const Setup& s, bool obstacles,
                const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm)
     : case_(&c), setup_(&s), slabs_(&slabs), comm_(comm),
-      rho_(makeScalarField(slabs.localGrid(), "rho")), U_(makeVectorField(slabs.localGrid(), "U")) {
+      rho_(makeScalarField(slabs.localGrid(), "rho")), U_(makeVectorField(slabs.localGrid(), "U")),
+      p_(makeScalarField(slabs.localGrid(), "p")) {
     const FftPlanner planner = c.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate;
     if (c.grid().fullyPeriodic())
         spectral_ = std::make_unique<Spectral>(slabs, comm, planner, c.fftwWisdomFile());
@@ -41,8 +42,21 @@ void Output::continueEnergyHistory() {
     energyRate_.restoreFromCsv(case_->postProcessing() / "diagnostics.csv", comm_);
 }
 
-Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBoltzmann& lbm) {
+void Output::updateFields(const lbm::LatticeBoltzmann& lbm) {
     physicalFields(lbm, setup_->units, rho_, U_, nullptr);
+    // The units as fields.h5 records them (tau), so that postProcess derives the same p from a
+    // written time bit for bit.
+    const lbm::Units& u = setup_->units;
+    const lbm::Units recorded = lbm::Units::fromTau(case_->physics().nu, u.dx(), u.tau(), u.rho0());
+    const auto rho = rho_.view();
+    auto p = p_.view();
+    parallelFor(rho_.interior(), [&](int i, int j, int k) {
+        p(i, j, k) = recorded.pressureFromDensity(rho(i, j, k));
+    });
+}
+
+Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBoltzmann& lbm) {
+    updateFields(lbm);
     DiagnosticsInput in;
     in.grid = &case_->grid();
     in.U = &U_;

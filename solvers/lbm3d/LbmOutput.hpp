@@ -25,6 +25,9 @@ public:
     // finite, the mass is not positive or the mean speed exceeds the lattice speed of sound, or
     // a density is negative (a blow-up).
     Diagnostics sample(double time, std::int64_t step, const lbm::LatticeBoltzmann& lbm);
+    // The physical rho, U and p of the state, without a row (for function objects between
+    // samples).
+    void updateFields(const lbm::LatticeBoltzmann& lbm);
     // On a restart: −dE/dt continues from the CSV's rows up to the start time (collective).
     void continueEnergyHistory();
     void flush();
@@ -32,6 +35,7 @@ public:
     // obstacles summed over the ranks (physical units).
     const ScalarField& rho() const { return rho_; }
     const VectorField& U() const { return U_; }
+    const ScalarField& p() const { return p_; } // p = (rho − rho0) c_s², physical units
     const Vec3& obstacleForce() const { return force_; }
 
 private:
@@ -45,6 +49,7 @@ private:
     EnergyRate energyRate_;                       // dissipationFromEnergy, −dE/dt (METHODS §6)
     ScalarField rho_;
     VectorField U_;
+    ScalarField p_;
     Vec3 force_ = Vec3::Zero();
 };
 

@@ -115,8 +115,11 @@ std::string LbmSolver::summary(double) const {
 const Field<double>* LbmSolver::field(std::string_view name) const {
     if (name == "U") return &output_->U();
     if (name == "rho") return &output_->rho();
+    if (name == "p") return &output_->p();
     return nullptr;
 }
+
+void LbmSolver::updateFields() { output_->updateFields(*lbm_); }
 
 std::optional<Vec3> LbmSolver::obstacleForce() const {
     if (!obstacles_) return std::nullopt;

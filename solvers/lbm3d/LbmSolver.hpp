@@ -33,6 +33,7 @@ public:
     std::string closing(std::int64_t steps, double seconds) const override;
     const Field<double>* field(std::string_view name) const override;
     std::optional<Vec3> obstacleForce() const override;
+    void updateFields() override;
 
 private:
     void warnOnceAboveMach(double limit);

@@ -10,3 +10,5 @@ fieldkit_integration_test(utilities_fieldDiagnostics_closed_forms
 fieldkit_integration_test(utilities_toVTK_reads_back_equal utilities/tovtk.sh TIMEOUT 60)
 fieldkit_integration_test(utilities_plots utilities/plots.sh TIMEOUT 60)
 fieldkit_integration_test(utilities_listTimes utilities/listtimes.sh TIMEOUT 60)
+fieldkit_integration_test(utilities_function_objects_in_run_and_postProcess
+                          utilities/function_objects.sh TIMEOUT 120)

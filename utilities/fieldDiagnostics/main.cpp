@@ -7,9 +7,10 @@
 // (with APIC's affine part of the angular momentum when the particles carry C, D_p from
 // pic3dDict's kernel), else from the grid velocity U (density from a rho dataset, else
 // physicalProperties' rho); vorticity from an omega dataset when there is one (adding
-// maxDivergenceOmega), else the curl of U. Writes postProcessing/fieldDiagnostics.csv (the
-// selected times' rows added to, or replacing, the file's earlier rows: `-latestTime` keeps the
-// others) and prints the table. Spectral curls are planned with FFTW_ESTIMATE: a solver's
+// maxDivergenceOmega) when the solver keeps omega as state (vortex3d), else the curl of U (a
+// function object's derived omega changes no column). Writes postProcessing/fieldDiagnostics.csv
+// (the selected times' rows added to, or replacing, the file's earlier rows: `-latestTime` keeps
+// the others) and prints the table. Spectral curls are planned with FFTW_ESTIMATE: a solver's
 // measured plans differ from them by round-off only.
 #include <algorithm>
 #include <cmath>
@@ -70,7 +71,8 @@ Sample sampleOf(const Case& c, const io::TimeEntry& t, Spectral* spectral,
     VectorField U(g, 3);
     fields.read("U", U);
     std::optional<VectorField> omega;
-    if (fields.has("omega")) fields.read("omega", omega.emplace(g, 3));
+    if (applicationOf(c).vorticityIsState && fields.has("omega"))
+        fields.read("omega", omega.emplace(g, 3));
     std::optional<ScalarField> rho;
     if (fields.has("rho")) fields.read("rho", rho.emplace(g, 1));
 
@@ -95,6 +97,7 @@ Sample sampleOf(const Case& c, const io::TimeEntry& t, Spectral* spectral,
 }
 
 bool anyHasOmega(const Case& c, const std::vector<io::TimeEntry>& times) {
+    if (!applicationOf(c).vorticityIsState) return false; // a derived omega is not read
     for (const auto& t : times) {
         const auto path = t.path / "fields.h5";
         if (std::filesystem::exists(path) && io::FieldFileReader(path, c.grid()).has("omega"))

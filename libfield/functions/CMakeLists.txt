@@ -1,0 +1,2 @@
+target_sources(field PRIVATE DerivedFields.cpp FunctionObjects.cpp PointSampler.cpp
+                             SampledFields.cpp)

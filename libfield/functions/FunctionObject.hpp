@@ -1,0 +1,58 @@
+#pragma once
+// Function objects, OpenFOAM's: work beside the solve that controlDict's [functions.NAME]
+// sections ask for (case/FunctionsDict.hpp), evaluated in-run by every solver's loop and offline
+// on stored times by the postProcess utility, with the same code. An object reads the state's
+// fields by their fields.h5 names (this rank's slab) and writes either rows in time
+// (postProcessing/NAME/FIELD.csv), a sampled set per written time
+// (postProcessing/NAME/<time>/FIELD.csv) or a derived field into the time's fields.h5.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "case/FunctionsDict.hpp"
+#include "core/Field.hpp"
+#include "io/FieldFile.hpp"
+
+namespace fieldkit {
+
+// A field of the state by its fields.h5 name, on this rank's slab; null when there is none.
+using FieldLookup = std::function<const Field<double>*(std::string_view name)>;
+
+// The state a function object sees at one evaluation.
+struct FunctionState {
+    double time = 0;
+    std::int64_t step = 0;
+    FieldLookup fields;
+};
+
+class FunctionObject {
+public:
+    explicit FunctionObject(FunctionSpec spec) : spec_(std::move(spec)) {}
+    virtual ~FunctionObject() = default;
+    const FunctionSpec& spec() const { return spec_; }
+
+    // Whether it records rows in time (sample() at its interval); else it acts at writes.
+    virtual bool samplesInTime() const { return false; }
+    // One row per time series (collective; rank 0 writes).
+    virtual void sample(const FunctionState& state) { (void)state; }
+    // At a written time named timeName: its derived fields into fields (the time's fields.h5,
+    // open for adding) and its sets into postProcessing/NAME/<timeName>/ (collective).
+    virtual void write(const FunctionState& state, const std::string& timeName,
+                       io::FieldFileWriter* fields) {
+        (void)state;
+        (void)timeName;
+        (void)fields;
+    }
+    // The field it writes into fields.h5, if it writes one (derived fields).
+    virtual std::string derivedField() const { return {}; }
+    // Makes the rows durable (at write times).
+    virtual void flush() {}
+    // Its line in the log's start-up.
+    virtual std::string describe() const = 0;
+
+private:
+    FunctionSpec spec_;
+};
+
+} // namespace fieldkit
