@@ -9,20 +9,31 @@ namespace fieldkit {
 namespace {
 
 const std::map<std::string, FunctionType> types{
-    {"probes", FunctionType::probes},       {"lines", FunctionType::lines},
-    {"vorticity", FunctionType::vorticity}, {"Q", FunctionType::Q},
-    {"magU", FunctionType::magU},           {"lambda2", FunctionType::lambda2}};
+    {"probes", FunctionType::probes},
+    {"lines", FunctionType::lines},
+    {"vorticity", FunctionType::vorticity},
+    {"Q", FunctionType::Q},
+    {"magU", FunctionType::magU},
+    {"lambda2", FunctionType::lambda2},
+    {"fieldAverage", FunctionType::fieldAverage},
+    {"forceCoefficients", FunctionType::forceCoefficients}};
 
 // The keys each type reads besides `type`; every other key of the section is an error.
-const std::vector<std::string> allKeys{"interval", "timeInterval", "fields",  "points",
-                                       "start",    "end",          "nPoints", "reference"};
+const std::vector<std::string> allKeys{
+    "interval", "timeInterval",      "fields",        "points",          "start",         "end",
+    "nPoints",  "reference",         "prime2Mean",    "timeStart",       "liftDir",       "dragDir",
+    "centre",   "referenceVelocity", "referenceArea", "referenceLength", "strouhalWindow"};
 const std::map<FunctionType, std::vector<std::string>> keysOfType{
     {FunctionType::probes, {"interval", "timeInterval", "fields", "points"}},
     {FunctionType::lines, {"fields", "start", "end", "nPoints", "reference"}},
     {FunctionType::vorticity, {}},
     {FunctionType::Q, {}},
     {FunctionType::magU, {}},
-    {FunctionType::lambda2, {}}};
+    {FunctionType::lambda2, {}},
+    {FunctionType::fieldAverage, {"interval", "fields", "prime2Mean", "timeStart"}},
+    {FunctionType::forceCoefficients,
+     {"interval", "liftDir", "dragDir", "centre", "referenceVelocity", "referenceArea",
+      "referenceLength", "strouhalWindow"}}};
 const std::map<FunctionType, std::vector<std::string>> requiredOfType{
     {FunctionType::probes, {"points"}}, {FunctionType::lines, {"start", "end", "nPoints"}}};
 
@@ -74,8 +85,9 @@ bool inBox(const Grid& g, const Vec3& x) {
 } // namespace
 
 const std::vector<std::string>& functionTypeNames() {
-    static const std::vector<std::string> names{"probes", "lines", "vorticity",
-                                                "Q",      "magU",  "lambda2"};
+    static const std::vector<std::string> names{
+        "probes", "lines",   "vorticity",    "Q",
+        "magU",   "lambda2", "fieldAverage", "forceCoefficients"};
     return names;
 }
 
@@ -94,12 +106,14 @@ void addFunctionKeys(DictionarySchema& s, const std::vector<std::string>& names)
         const std::string f = "functions." + name + ".";
         s.choice(f + "type", functionTypeNames(), "",
                  "the function object: probes, lines (sampled fields in postProcessing/" + name +
-                     "/), or a derived field written into each time's fields.h5");
-        s.optional<int>(f + "interval", 1, "probes: steps between samples", atLeast(1));
+                     "/), a derived field or fieldAverage (written into each time's fields.h5)");
+        s.optional<int>(f + "interval", 1, "probes, fieldAverage: steps between samples",
+                        atLeast(1));
         s.optionalNoDefault<double>(f + "timeInterval",
                                     "probes: simulated time between samples (instead of interval)",
                                     positive());
-        s.optional<std::string>(f + "fields", "U", "probes, lines: the fields sampled (U p ...)");
+        s.optional<std::string>(f + "fields", "U",
+                                "probes, lines, fieldAverage: the fields sampled (U p ...)");
         s.optionalNoDefault<std::string>(f + "points", "probes: the points, (x y z) (x y z) ...");
         s.optionalNoDefault<Vec3>(f + "start", "lines: the line's first point");
         s.optionalNoDefault<Vec3>(f + "end", "lines: the line's last point");
@@ -109,6 +123,38 @@ void addFunctionKeys(DictionarySchema& s, const std::vector<std::string>& names)
             f + "reference",
             "lines: a file of reference values (two columns: position along the line as a "
             "fraction of its length, value) drawn on the picture, relative to the case");
+        s.optional<bool>(f + "prime2Mean", false,
+                         "fieldAverage: also the running variance FIELDPrime2Mean (a vector's as "
+                         "the symmetric tensor xx xy xz yy yz zz)");
+        s.optionalNoDefault<double>(f + "timeStart",
+                                    "fieldAverage: the time the averaging begins (default: the "
+                                    "run's start)");
+        s.optionalNoDefault<Vec3>(f + "dragDir",
+                                  "forceCoefficients: the drag direction (default: the solver's: "
+                                  "the inlet velocity, else g, else x)");
+        s.optionalNoDefault<Vec3>(f + "liftDir",
+                                  "forceCoefficients: the lift direction, normal to dragDir "
+                                  "(default: y, or z when the drag is along y)");
+        s.optionalNoDefault<Vec3>(f + "centre",
+                                  "forceCoefficients: the point the moments are taken about "
+                                  "(default: the first solid region's centre)");
+        s.optionalNoDefault<double>(f + "referenceVelocity",
+                                    "forceCoefficients: U of q = rho U^2 / 2 (default: the "
+                                    "solver dictionary's referenceVelocity, else the inlet speed)",
+                                    positive());
+        s.optionalNoDefault<double>(
+            f + "referenceArea",
+            "forceCoefficients: A (default: the solver dictionary's referenceArea, else "
+            "the solid regions' frontal area from their shapes)",
+            positive());
+        s.optionalNoDefault<double>(f + "referenceLength",
+                                    "forceCoefficients: L of the moments and of St = f L / U "
+                                    "(default: the first solid region's diameter)",
+                                    positive());
+        s.optionalNoDefault<double>(f + "strouhalWindow",
+                                    "forceCoefficients: the trailing time over which St is taken "
+                                    "from the lift's zero up-crossings (default: the whole run)",
+                                    positive());
     }
 }
 
@@ -137,6 +183,19 @@ std::vector<FunctionSpec> readFunctionSpecs(const Dictionary& d,
                                                   "] as well (type = " + s.typeName + " needs " +
                                                   joined(it->second, "") + ")");
         s.interval = d.get<int>(f + "interval");
+        s.prime2Mean = d.get<bool>(f + "prime2Mean");
+        s.timeStart = d.find<double>(f + "timeStart");
+        s.liftDir = d.find<Vec3>(f + "liftDir");
+        s.dragDir = d.find<Vec3>(f + "dragDir");
+        s.centre = d.find<Vec3>(f + "centre");
+        s.referenceVelocity = d.find<double>(f + "referenceVelocity");
+        s.referenceArea = d.find<double>(f + "referenceArea");
+        s.referenceLength = d.find<double>(f + "referenceLength");
+        s.strouhalWindow = d.find<double>(f + "strouhalWindow");
+        for (const char* key : {"liftDir", "dragDir"}) {
+            const auto v = d.find<Vec3>(f + key);
+            if (v && !(v->norm() > 0)) throw d.error(f + key, "a direction (not zero)");
+        }
         s.timeInterval = d.find<double>(f + "timeInterval");
         s.fields = words(d.get<std::string>(f + "fields"));
         if (s.fields.empty()) throw d.error(f + "fields", "one or more field names such as 'U p'");

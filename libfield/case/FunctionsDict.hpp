@@ -13,7 +13,16 @@
 
 namespace fieldkit {
 
-enum class FunctionType { probes, lines, vorticity, Q, magU, lambda2 };
+enum class FunctionType {
+    probes,
+    lines,
+    vorticity,
+    Q,
+    magU,
+    lambda2,
+    fieldAverage,
+    forceCoefficients
+};
 
 struct FunctionSpec {
     std::string name; // NAME of [functions.NAME]: the postProcessing/NAME folder
@@ -26,6 +35,12 @@ struct FunctionSpec {
     Vec3 start = Vec3::Zero(), end = Vec3::Zero();  // lines
     int nPoints = 0;                                // lines
     std::optional<std::filesystem::path> reference; // lines: a file overlaid on the picture
+    bool prime2Mean = false;                        // fieldAverage: also the variance
+    std::optional<double> timeStart;                // fieldAverage: averaging begins (else start)
+    // forceCoefficients (absent: the solver's defaults)
+    std::optional<Vec3> liftDir, dragDir, centre;
+    std::optional<double> referenceVelocity, referenceArea, referenceLength;
+    std::optional<double> strouhalWindow;
 };
 
 // The type names, as `type =` takes them.

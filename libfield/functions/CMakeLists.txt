@@ -1,2 +1,2 @@
-target_sources(field PRIVATE DerivedFields.cpp FunctionObjects.cpp PointSampler.cpp
+target_sources(field PRIVATE DerivedFields.cpp FieldAverage.cpp ForceCoefficients.cpp FunctionObjects.cpp PointSampler.cpp
                              SampledFields.cpp)

@@ -78,7 +78,7 @@ void DerivedField::write(const FunctionState& state, const std::string&,
                          io::FieldFileWriter* fields) {
     const VectorField& U = *state.fields("U");
     const Grid& g = U.grid();
-    const std::string name = derivedField();
+    const std::string name = derivedFieldName(spec().type);
     if (spec().type == FunctionType::magU) {
         ScalarField mag(g, 1, 0, name);
         const auto u = U.view();
@@ -107,7 +107,7 @@ void DerivedField::write(const FunctionState& state, const std::string&,
 }
 
 std::string DerivedField::describe() const {
-    std::string text = spec().typeName + " " + spec().name + ": " + derivedField() +
+    std::string text = spec().typeName + " " + spec().name + ": " + derivedFieldName(spec().type) +
                        " into fields.h5 at each write";
     if (spec().type == FunctionType::magU) return text;
     return text +

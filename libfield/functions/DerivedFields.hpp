@@ -31,7 +31,7 @@ public:
                  const parallel::Communicator& comm);
     void write(const FunctionState& state, const std::string& timeName,
                io::FieldFileWriter* fields) override;
-    std::string derivedField() const override { return derivedFieldName(spec().type); }
+    bool writesFields() const override { return true; }
     std::string describe() const override;
 
 private:

@@ -7,11 +7,13 @@
 // (postProcessing/NAME/<time>/FIELD.csv) or a derived field into the time's fields.h5.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "case/FunctionsDict.hpp"
 #include "core/Field.hpp"
+#include "core/Vec3.hpp"
 #include "io/FieldFile.hpp"
 
 namespace fieldkit {
@@ -19,11 +21,30 @@ namespace fieldkit {
 // A field of the state by its fields.h5 name, on this rank's slab; null when there is none.
 using FieldLookup = std::function<const Field<double>*(std::string_view name)>;
 
+// The force on the obstacles (summed over the ranks, physical units) and its moment about a
+// point, from the solver's last step.
+struct ObstacleLoad {
+    Vec3 force = Vec3::Zero();
+    Vec3 moment = Vec3::Zero();
+};
+// The load about `centre`, collective; nothing when the solver has no obstacles.
+using ObstacleLoadAbout = std::function<std::optional<ObstacleLoad>(const Vec3& centre)>;
+
+// What a solver offers forceCoefficients as defaults (each key of the section wins over it).
+struct ForceReference {
+    std::optional<double> velocity, area, length;
+    std::optional<Vec3> centre;
+    Vec3 dragDir = Vec3::UnitX();
+    std::string areaSource; // where the default area comes from, for the log
+    std::string velocitySource;
+};
+
 // The state a function object sees at one evaluation.
 struct FunctionState {
     double time = 0;
     std::int64_t step = 0;
     FieldLookup fields;
+    ObstacleLoadAbout load; // null: no obstacles
 };
 
 class FunctionObject {
@@ -44,12 +65,14 @@ public:
         (void)timeName;
         (void)fields;
     }
-    // The field it writes into fields.h5, if it writes one (derived fields).
-    virtual std::string derivedField() const { return {}; }
+    // Whether write() adds datasets to the time's fields.h5 (derived fields, averages).
+    virtual bool writesFields() const { return false; }
     // Makes the rows durable (at write times).
     virtual void flush() {}
     // Its line in the log's start-up.
     virtual std::string describe() const = 0;
+    // A line for the end of the log (rank 0's; empty: none).
+    virtual std::string closing() const { return {}; }
 
 private:
     FunctionSpec spec_;

@@ -3,16 +3,20 @@
 #include <cmath>
 
 #include "functions/DerivedFields.hpp"
+#include "functions/FieldAverage.hpp"
+#include "functions/ForceCoefficients.hpp"
 #include "functions/SampledFields.hpp"
 
 namespace fieldkit {
 
 FunctionObjects::FunctionObjects(const Case& c, const std::vector<FunctionSpec>& specs,
                                  const parallel::SlabDecomposition& slabs,
-                                 const parallel::Communicator& comm, const FieldLookup& fields,
-                                 double startTime, bool offline)
+                                 const parallel::Communicator& comm, const FunctionSource& source,
+                                 double startTime, const std::filesystem::path& startDir,
+                                 bool offline)
     : slabs_(&slabs), comm_(comm) {
     const Dictionary& d = c.controlDict();
+    const FieldLookup& fields = source.fields;
     bool derived = false;
     for (const auto& s : specs) {
         const std::string key = "functions." + s.name + ".";
@@ -24,7 +28,19 @@ FunctionObjects::FunctionObjects(const Case& c, const std::vector<FunctionSpec>&
                                                 derivedName + "; remove [functions." + s.name +
                                                 "])");
             if (!fields("U")) throw d.error(key + "type", "a solver with a velocity field U");
+        } else if (s.type == FunctionType::forceCoefficients) {
+            if (offline)
+                throw InputError("postProcess -func " + s.name +
+                                 ": forceCoefficients runs in the solver only (it needs the "
+                                 "force of every step, not the stored times)");
+            if (!source.load)
+                throw d.error(key + "type", "a solver with obstacles ([region.NAME] solid = true "
+                                            "in setFieldsDict) for forceCoefficients");
         } else {
+            if (s.type == FunctionType::fieldAverage && offline)
+                throw InputError("postProcess -func " + s.name +
+                                 ": fieldAverage runs in the solver only (it needs every step, "
+                                 "not the stored times)");
             for (const auto& f : s.fields)
                 if (!fields(f)) {
                     std::string has;
@@ -41,6 +57,12 @@ FunctionObjects::FunctionObjects(const Case& c, const std::vector<FunctionSpec>&
         if (s.type == FunctionType::probes)
             objects_.push_back(std::make_unique<Probes>(s, c.grid(), c.postProcessing(), fields,
                                                         slabs, comm, offline));
+        else if (s.type == FunctionType::forceCoefficients)
+            objects_.push_back(std::make_unique<ForceCoefficients>(
+                s, source.reference(), c.physics().rho, c.postProcessing(), d, comm));
+        else if (s.type == FunctionType::fieldAverage)
+            objects_.push_back(
+                std::make_unique<FieldAverage>(s, fields, slabs, comm, startDir, startTime));
         else if (s.type == FunctionType::lines)
             objects_.push_back(
                 std::make_unique<Lines>(s, c.grid(), c.postProcessing(), slabs, comm));
@@ -92,11 +114,17 @@ void FunctionObjects::write(const std::filesystem::path& dir, const std::string&
                             const FunctionState& state) {
     std::unique_ptr<io::FieldFileWriter> fields;
     for (const auto& f : objects_)
-        if (!f->derivedField().empty() && !fields)
+        if (f->writesFields() && !fields)
             fields = std::make_unique<io::FieldFileWriter>(
                 io::FieldFileWriter::append(dir / "fields.h5", slabs_->localGrid(), comm_));
     for (const auto& f : objects_) f->write(state, timeName, fields.get());
     if (fields) fields->close();
+}
+
+std::vector<std::string> FunctionObjects::closing() const {
+    std::vector<std::string> lines;
+    for (const auto& f : objects_) lines.push_back(f->closing());
+    return lines;
 }
 
 void FunctionObjects::flush() {

@@ -16,16 +16,26 @@
 
 namespace fieldkit {
 
+// What the objects read of a solver: its fields, the load on its obstacles (null: none) and
+// its reference values for forceCoefficients (asked only when one is configured).
+struct FunctionSource {
+    FieldLookup fields;
+    ObstacleLoadAbout load;
+    std::function<ForceReference()> reference;
+};
+
 class FunctionObjects {
 public:
-    // specs: the case's (or those postProcess selected); fields: the state's fields, checked
-    // against the names the objects sample (an unknown name, or a derived field the state
-    // already has, is an InputError naming controlDict's key). startTime: the run's start, from
-    // which timeInterval counts. offline: postProcess (probes merge their rows into the files).
-    // Collective when comm is parallel.
+    // specs: the case's (or those postProcess selected); source.fields: the state's fields,
+    // checked against the names the objects sample (an unknown name, or a derived field the
+    // state already has, is an InputError naming controlDict's key). startTime, startDir: the run's
+    // start (timeInterval counts from it; a fieldAverage continues from its files). offline:
+    // postProcess (probes merge their rows into the files; fieldAverage is refused). Collective
+    // when comm is parallel.
     FunctionObjects(const Case& c, const std::vector<FunctionSpec>& specs,
                     const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm,
-                    const FieldLookup& fields, double startTime, bool offline = false);
+                    const FunctionSource& source, double startTime,
+                    const std::filesystem::path& startDir, bool offline = false);
     ~FunctionObjects();
     FunctionObjects(const FunctionObjects&) = delete;
     FunctionObjects& operator=(const FunctionObjects&) = delete;
@@ -42,6 +52,8 @@ public:
     void write(const std::filesystem::path& dir, const std::string& timeName,
                const FunctionState& state);
     void flush();
+    // The objects' lines for the end of the log (St of forceCoefficients).
+    std::vector<std::string> closing() const;
 
 private:
     bool due(std::size_t n, std::int64_t step, double time) const;

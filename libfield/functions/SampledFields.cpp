@@ -1,10 +1,12 @@
 #include "functions/SampledFields.hpp"
 
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
+#include "output/Gnuplot.hpp"
 
 namespace fieldkit {
 
@@ -112,10 +114,69 @@ std::string Probes::describe() const {
     return o.str();
 }
 
+std::vector<std::pair<double, double>> readReferenceCurve(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    if (!in) throw InputError(file.string() + ": cannot open (expected a reference curve)");
+    std::vector<std::pair<double, double>> curve;
+    int lineNumber = 0;
+    for (std::string line; std::getline(in, line);) {
+        ++lineNumber;
+        if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+        std::istringstream row(line);
+        double x = 0, y = 0;
+        if (!(row >> x >> y))
+            throw InputError(file.string() + ":" + std::to_string(lineNumber) +
+                             ": expected two numbers (the position along the line as a fraction "
+                             "of its length, the value), found '" +
+                             line + "'");
+        curve.emplace_back(x, y);
+    }
+    if (curve.empty()) throw InputError(file.string() + ": no values (expected a reference curve)");
+    return curve;
+}
+
 Lines::Lines(FunctionSpec spec, const Grid& grid, const std::filesystem::path& postProcessing,
              const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm)
     : FunctionObject(std::move(spec)), sampler_(grid, linePoints(this->spec())),
-      folder_(postProcessing / this->spec().name), slabs_(&slabs), comm_(comm) {}
+      folder_(postProcessing / this->spec().name), slabs_(&slabs), comm_(comm) {
+    if (this->spec().reference) reference_ = readReferenceCurve(*this->spec().reference);
+}
+
+void Lines::plot(const std::string& field, int nc, const std::vector<double>& values,
+                 const std::filesystem::path& png, const std::string& timeName) const {
+    const auto& s = spec();
+    const auto& points = sampler_.points();
+    const double length = (s.end - s.start).norm();
+    std::vector<std::vector<double>> rows;
+    for (std::size_t n = 0; n < points.size(); ++n) {
+        std::vector<double> row{(points[n] - s.start).norm()};
+        for (int c = 0; c < nc; ++c) row.push_back(values[n * std::size_t(nc) + std::size_t(c)]);
+        rows.push_back(std::move(row));
+    }
+    GnuplotScript script(900, 600);
+    script << "set grid\nset key outside right\nset xlabel 'distance along the line'\n";
+    script.datablock("line", rows);
+    const bool withReference = !reference_.empty() && field == s.fields.front();
+    if (withReference) {
+        std::vector<std::vector<double>> ref;
+        for (const auto& [x, y] : reference_) ref.push_back({x * length, y});
+        script.datablock("reference", ref);
+    }
+    script.output(png);
+    script << "set title " + gnuplotQuote(s.name + ": " + field + " at time " + timeName) +
+                  " noenhanced\nset ylabel " + gnuplotQuote(field) + " noenhanced\n";
+    const auto names = componentColumns(field, nc, "");
+    std::string plot = "plot ";
+    for (int c = 0; c < nc; ++c)
+        plot += std::string(c ? ", " : "") + "$line using 1:" + std::to_string(c + 2) +
+                " with linespoints pt 7 ps 0.4 title " + gnuplotQuote(names[std::size_t(c)]) +
+                " noenhanced";
+    if (withReference)
+        plot += ", $reference using 1:2 with points pt 6 ps 1.2 lc rgb 'black' title " +
+                gnuplotQuote("reference: " + s.reference->filename().string()) + " noenhanced";
+    script << plot + "\n";
+    script.run();
+}
 
 void Lines::write(const FunctionState& state, const std::string& timeName, io::FieldFileWriter*) {
     const auto& s = spec();
@@ -140,6 +201,7 @@ void Lines::write(const FunctionState& state, const std::string& timeName, io::F
         }
         std::filesystem::create_directories(folder_ / timeName);
         io::atomicWriteFile(folder_ / timeName / (name + ".csv"), o.str());
+        plot(name, nc, values, folder_ / timeName / (name + ".png"), timeName);
     }
 }
 

@@ -47,8 +47,14 @@ private:
     std::map<std::string, Series> series_; // rank 0's, by field
 };
 
+// A reference curve of a lines object: (fraction of the line's length, value) per line of a
+// text file, `#` lines skipped; InputError naming the file and line otherwise.
+std::vector<std::pair<double, double>> readReferenceCurve(const std::filesystem::path& file);
+
 class Lines final : public FunctionObject {
 public:
+    // Besides FIELD.csv, FIELD.png per written time (each component against the distance along
+    // the line), the reference curve drawn on the first field's.
     Lines(FunctionSpec spec, const Grid& grid, const std::filesystem::path& postProcessing,
           const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm);
     void write(const FunctionState& state, const std::string& timeName,
@@ -56,7 +62,11 @@ public:
     std::string describe() const override;
 
 private:
+    void plot(const std::string& field, int components, const std::vector<double>& values,
+              const std::filesystem::path& png, const std::string& timeName) const;
+
     PointSampler sampler_;
+    std::vector<std::pair<double, double>> reference_;
     std::filesystem::path folder_; // postProcessing/NAME
     const parallel::SlabDecomposition* slabs_;
     parallel::Communicator comm_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "core/Loop.hpp"
 #include "initial/SurfaceMesh.hpp"
@@ -97,6 +98,98 @@ bool seededAt(const Vec3& x, bool everywhere, const std::vector<Region>& regions
     for (const auto& r : regions)
         if (r.seedParticles && r.contains(x)) seeded = *r.seedParticles;
     return seeded;
+}
+
+} // namespace fieldkit
+
+namespace fieldkit {
+
+namespace {
+
+// The extent of the box along axis a, clipped to the domain.
+double clippedExtent(const Region& r, const Grid& g, int a) {
+    const double lo = std::max(r.min[a], g.origin()[a]);
+    const double hi = std::min(r.max[a], g.origin()[a] + g.length()[a]);
+    return std::max(hi - lo, 0.0);
+}
+
+// The domain's extent along a unit axis that is a grid axis; nothing for another direction.
+std::optional<double> domainExtentAlong(const Vec3& axis, const Grid& g) {
+    for (int a = 0; a < 3; ++a)
+        if (std::abs(std::abs(axis[a]) - 1) < 1e-12) return g.length()[a];
+    return std::nullopt;
+}
+
+struct Frontal {
+    std::optional<double> area;
+    std::string how;
+};
+
+Frontal frontalArea(const Region& r, const Vec3& d, const Grid& g) {
+    constexpr double pi = 3.14159265358979323846;
+    std::ostringstream o;
+    switch (r.shape) {
+    case RegionShape::sphere: o << "sphere, pi r^2"; return {pi * r.radius * r.radius, o.str()};
+    case RegionShape::cylinder: {
+        const double along = std::abs(r.axis.dot(d));
+        const std::optional<double> L = r.length ? r.length : domainExtentAlong(r.axis, g);
+        if (along > 1 - 1e-12) return {pi * r.radius * r.radius, "cylinder along the drag, pi r^2"};
+        if (!L) return {std::nullopt, "an infinite cylinder oblique to the grid axes"};
+        o << "cylinder, 2 r L" << (r.length ? "" : " with L the domain's extent along its axis");
+        if (along < 1e-12) return {2 * r.radius * *L, o.str()};
+        return {pi * r.radius * r.radius * along + 2 * r.radius * *L * std::sqrt(1 - along * along),
+                "oblique cylinder, pi r^2 |a.d| + 2 r L sqrt(1 - (a.d)^2)"};
+    }
+    case RegionShape::box: {
+        const double ex = clippedExtent(r, g, 0), ey = clippedExtent(r, g, 1),
+                     ez = clippedExtent(r, g, 2);
+        return {std::abs(d[0]) * ey * ez + std::abs(d[1]) * ex * ez + std::abs(d[2]) * ex * ey,
+                "box, its projected faces within the domain"};
+    }
+    case RegionShape::stl: return {std::nullopt, "an STL surface"};
+    }
+    return {};
+}
+
+} // namespace
+
+ObstacleReference obstacleReference(const std::vector<Region>& regions, const Vec3& dragDir,
+                                    const Grid& grid) {
+    ObstacleReference out;
+    const Vec3 d = dragDir.normalized();
+    double area = 0;
+    bool known = true, first = true;
+    std::ostringstream description;
+    description << "the frontal area of";
+    for (const Region& r : regions) {
+        if (!r.solid.value_or(false)) continue;
+        const Frontal f = frontalArea(r, d, grid);
+        description << (first ? "" : " +") << " region " << r.name << " (" << f.how;
+        if (f.area) description << " = " << *f.area;
+        description << ")";
+        if (f.area)
+            area += *f.area;
+        else
+            known = false;
+        if (!first) continue;
+        first = false;
+        if (r.shape == RegionShape::sphere || r.shape == RegionShape::cylinder) {
+            out.centre = r.centre;
+            out.length = 2 * r.radius;
+        } else if (r.shape == RegionShape::box) {
+            Vec3 lo = r.min.cwiseMax(grid.origin()),
+                 hi = r.max.cwiseMin(grid.origin() + grid.length());
+            out.centre = 0.5 * (lo + hi);
+            for (int a = 0; a < 3; ++a)
+                if (std::abs(d[a]) < 1e-12 && grid.cells(a) > 1) {
+                    out.length = clippedExtent(r, grid, a);
+                    break;
+                }
+        } // an STL body gives no centre or size: forceCoefficients asks for them
+    }
+    if (known && area > 0) out.area = area;
+    out.description = description.str();
+    return out;
 }
 
 } // namespace fieldkit

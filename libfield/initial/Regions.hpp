@@ -39,6 +39,20 @@ struct Region {
     double signedDistance(const Vec3& x) const;
 };
 
+// What forceCoefficients takes by default from the solid regions (solid = true) of a case: the
+// sum of their frontal areas normal to dragDir from their shapes (a sphere π r²; a cylinder
+// across the drag 2 r L with L its length or, infinite, the box's extent along its axis (a 2D
+// case's one-cell span); along it π r²; a box its projected faces, clipped to the domain; none
+// for an STL surface or an infinite oblique cylinder), and the first solid region's centre and
+// size (a diameter; a box's extent along the first axis across the drag).
+struct ObstacleReference {
+    std::optional<double> area, length;
+    std::optional<Vec3> centre;
+    std::string description; // of the area, for the log
+};
+ObstacleReference obstacleReference(const std::vector<Region>& regions, const Vec3& dragDir,
+                                    const Grid& grid);
+
 // U = region U in the cells inside each region that sets one.
 void applyRegionVelocity(const std::vector<Region>& regions, VectorField& U);
 

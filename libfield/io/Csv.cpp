@@ -268,20 +268,24 @@ void truncatePostProcessing(const fs::path& caseDir, double T) {
     }
     if (ec) throw InputError(post.string() + ": cannot list directory (" + ec.message() + ")");
     std::sort(files.begin(), files.end());
+    std::vector<fs::path> stale;
     for (const auto& f : files) {
-        // A sampled set (function objects' lines: postProcessing/NAME/<time>/FIELD.csv, rows
-        // along the set, not in time) goes whole when its folder's time does; the name is
-        // rounded to timePrecision, so the folder of the start time stays.
-        const auto folderTime = timeOfName(f.parent_path().filename().string());
-        if (folderTime && f.parent_path().parent_path() != post && !startsWithTimeColumn(f)) {
-            if (*folderTime > T + 1e-9 * std::max(1.0, std::abs(T))) {
-                fs::remove(f, ec);
-                if (ec) throw RunError(f.string() + ": cannot remove (" + ec.message() + ")");
-                if (fs::is_empty(f.parent_path(), ec)) fs::remove(f.parent_path(), ec);
-            }
+        // A sampled set (function objects' lines: postProcessing/NAME/<time>/FIELD.csv and its
+        // picture, rows along the set, not in time) goes with its folder when the folder's time
+        // does; the name is rounded to timePrecision, so the folder of the start time stays.
+        const fs::path folder = f.parent_path();
+        const auto folderTime = timeOfName(folder.filename().string());
+        if (folderTime && folder.parent_path() != post && !startsWithTimeColumn(f)) {
+            if (*folderTime > T + 1e-9 * std::max(1.0, std::abs(T)) &&
+                std::find(stale.begin(), stale.end(), folder) == stale.end())
+                stale.push_back(folder);
             continue;
         }
         truncateCsvAfter(f, T);
+    }
+    for (const auto& folder : stale) {
+        fs::remove_all(folder, ec);
+        if (ec) throw RunError(folder.string() + ": cannot remove (" + ec.message() + ")");
     }
 }
 

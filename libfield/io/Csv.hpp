@@ -53,8 +53,8 @@ void mergeCsvRows(const std::filesystem::path& csv, const std::vector<std::strin
 
 // truncateCsvAfter(f, T) for every postProcessing/**/*.csv of the case (hidden files skipped),
 // except a sampled set's (in a folder below postProcessing/NAME/ named by a time, its first
-// column not `time`: rows along a line, written at that time), which is removed when its time
-// is after T and kept as it is otherwise.
+// column not `time`: rows along a line, written at that time), whose folder is removed whole
+// when its time is after T and kept as it is otherwise.
 void truncatePostProcessing(const std::filesystem::path& caseDir, double T);
 
 } // namespace fieldkit::io

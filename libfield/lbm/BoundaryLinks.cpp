@@ -119,10 +119,13 @@ BoundaryLinks buildBoundaryLinks(const LatticeInfo& lattice, const Layout& layou
                         links.copies.push_back({from, to, add});
                     } else if (isSolid(solid, image[0], image[1], image[2])) {
                         SolidLink link{from, to, q};
+                        const Vec3 cq(c[0], c[1], c[2]);
+                        link.point = Vec3(i, j, z0 + k) + 0.5 * cq;
                         if (distance) {
                             const double delta =
                                 wallFraction((*distance)(i, j, z0 + k),
                                              (*distance)(image[0], image[1], image[2]));
+                            link.point = Vec3(i, j, z0 + k) + delta * cq;
                             // f_q̄*(x_b) and f_q*(x_b − c_q): after a push in (x_b − c_q, q̄) and
                             // (x_b, q); after a local sweep the other way round.
                             const std::int64_t behind = own - layout.shift(c);

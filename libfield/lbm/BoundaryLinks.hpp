@@ -58,6 +58,9 @@ struct SolidLink {
     int q;
     double a = 1;
     std::int64_t other = 0;
+    // Where the link meets the wall, x_b + δ c_q (δ = 1/2 half-way), in global cell-index
+    // coordinates (cell centre i at i): the lever arm of its momentum exchange.
+    Vec3 point = Vec3::Zero();
 };
 // Anti-bounce-back: dst[to] = −dst[from] + 2 w_q ρ_w (1 + 4.5 (c_q·u)² − 1.5 u·u), u that of
 // node before the collision.

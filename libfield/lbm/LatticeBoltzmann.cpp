@@ -156,7 +156,8 @@ public:
         updateOffsets();
     }
 
-    Vec3 obstacleForce() const override { return force_; }
+    Vec3 obstacleForce() const override { return exchange_.head<3>(); }
+    Vec3 obstacleMoment() const override { return exchange_.tail<3>(); }
 
     void moments(ScalarField& rho, VectorField& u, Field<double>* stress) const override {
         const T* f = current();
@@ -306,7 +307,7 @@ private:
             applyOutletLinks<L>(f, links.outlets, outletVelocity_);
         });
         if (halo_) stage("halo", [&] { halo_->exchange(f, links); });
-        stage("obstacles", [&] { force_ = applySolidLinks<L>(f, links.solids); });
+        stage("obstacles", [&] { exchange_ = applySolidLinks<L>(f, links.solids); });
     }
 
     template <Sweep P>
@@ -344,7 +345,7 @@ private:
     std::array<std::int64_t, L::Q> offset_{};
     std::vector<double> outletVelocity_;
     bool forced_ = false;
-    Vec3 force_ = Vec3::Zero();
+    ObstacleExchange exchange_ = ObstacleExchange::Zero();
     static constexpr double zero_[3] = {0, 0, 0};
 };
 

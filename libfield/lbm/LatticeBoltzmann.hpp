@@ -95,6 +95,8 @@ public:
     void step(); // the same stages, untimed
     // The force on the obstacles by momentum exchange during the last step (lattice units).
     virtual Vec3 obstacleForce() const = 0;
+    // Its moment Σ x_w × F_link about the cell-index origin (cell centre i at i; lattice units).
+    virtual Vec3 obstacleMoment() const = 0;
 
     // ρ, u with ρu = Σ c f + F/2, and (when stress is given, 6 components xx yy zz xy yz zx)
     // σ = −(1 − 1/(2τ)) [Σ c cᵀ (f − f^eq) + ½(F uᵀ + u Fᵀ)]; 0 on solid nodes.

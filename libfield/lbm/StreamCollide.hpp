@@ -200,11 +200,16 @@ void applyCopyLinks(T* dst, const std::vector<CopyLink>& links) {
     }
 }
 
+// The momentum a step exchanges with the obstacles: the force F = Σ c_q [f_q*(x_b, t) +
+// f_q̄(x_b, t + 1)] (0-2) and its moment Σ x_w × F_link about the cell-index origin (3-5), x_w
+// each link's wall point, lattice units.
+using ObstacleExchange = Eigen::Matrix<double, 6, 1>;
+
 // Bounce-back on obstacles, half-way or interpolated (after the other passes and the halo
 // exchange, whose values interpolated links read); returns the momentum exchanged this step,
-// Σ c_q [f_q*(x_b, t) + f_q̄(x_b, t + 1)], summed in a thread-count independent order.
+// summed in a thread-count independent order.
 template <class L, class T>
-Vec3 applySolidLinks(T* dst, const std::vector<SolidLink>& links);
+ObstacleExchange applySolidLinks(T* dst, const std::vector<SolidLink>& links);
 
 // The velocity u (ρu = Σ c f + F/2) of each outlet link's node x_b before the collision, three
 // per link; f reads the populations through the accessor (an index q * stride + node → offset).

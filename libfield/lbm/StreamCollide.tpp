@@ -5,8 +5,8 @@
 namespace fieldkit::lbm {
 
 template <class L, class T>
-Vec3 applySolidLinks(T* dst, const std::vector<SolidLink>& links) {
-    auto exchange = [&](std::size_t n) -> Vec3 {
+ObstacleExchange applySolidLinks(T* dst, const std::vector<SolidLink>& links) {
+    auto exchange = [&](std::size_t n) -> ObstacleExchange {
         const SolidLink& l = links[n];
         // In storage units: f − w interpolates as f does (a + (1 − a) = 1, w_q = w_q̄).
         dst[l.to] = l.a == 1 ? dst[l.from]
@@ -14,15 +14,18 @@ Vec3 applySolidLinks(T* dst, const std::vector<SolidLink>& links) {
         const double exchanged =
             double(dst[l.from]) + double(dst[l.to]) + 2.0 * storageShift<L, T>(l.q);
         const auto& c = L::c[std::size_t(l.q)];
-        return Vec3(c[0] * exchanged, c[1] * exchanged, c[2] * exchanged);
+        const Vec3 force(c[0] * exchanged, c[1] * exchanged, c[2] * exchanged);
+        ObstacleExchange out;
+        out << force, l.point.cross(force);
+        return out;
     };
     if (std::int64_t(links.size()) > parallelLinkThreshold)
         return parallelSumN(links.size(), exchange);
     // One thread, summed in the same order as parallelSumN's fixed blocks.
-    Vec3 total = Vec3::Zero();
+    ObstacleExchange total = ObstacleExchange::Zero();
     constexpr std::size_t block = 4096;
     for (std::size_t b = 0; b < links.size(); b += block) {
-        Vec3 s = Vec3::Zero();
+        ObstacleExchange s = ObstacleExchange::Zero();
         for (std::size_t n = b; n < std::min(links.size(), b + block); ++n) s += exchange(n);
         total += s;
     }

@@ -46,13 +46,20 @@ public:
         return {};
     }
 
-    // What function objects read (issue 19): a field of the current state by its fields.h5
-    // name (null when the solver has none of that name), and the force on the obstacles.
+    // What function objects read (functions/): a field of the current state by its fields.h5
+    // name (null when the solver has none of that name), the load on the obstacles of the last
+    // step about a point (collective; nothing without obstacles), and the reference values
+    // forceCoefficients takes by default.
     virtual const Field<double>* field(std::string_view name) const {
         (void)name;
         return nullptr;
     }
-    virtual std::optional<Vec3> obstacleForce() const { return std::nullopt; }
+    virtual std::optional<ObstacleLoad> obstacleLoad(const Vec3& centre) {
+        (void)centre;
+        return std::nullopt;
+    }
+    virtual bool hasObstacles() const { return false; }
+    virtual ForceReference forceReference() const { return {}; }
     // Brings what field() returns to the time just reached, at a step without a sample (lbm3d
     // derives U, rho and p from its populations when it samples).
     virtual void updateFields() {}

@@ -25,9 +25,13 @@ int solverMain(int argc, char* argv[], const Application& app, const SolverSetup
                        omp_get_max_threads());
             SolverRun run(c, app.name, log, comm);
             const std::unique_ptr<Solver> solver = makeSolver(slabs, run, log);
-            FunctionObjects functions(
-                c, c.functions(), slabs, comm,
-                [&](std::string_view field) { return solver->field(field); }, run.clock().time());
+            FunctionSource source;
+            source.fields = [&](std::string_view field) { return solver->field(field); };
+            if (solver->hasObstacles())
+                source.load = [&](const Vec3& centre) { return solver->obstacleLoad(centre); };
+            source.reference = [&] { return solver->forceReference(); };
+            FunctionObjects functions(c, c.functions(), slabs, comm, source, run.clock().time(),
+                                      run.start().path);
             for (const auto& line : functions.describe()) log.info("Function object " + line);
             runTimeLoop(run, *solver, functions);
             return 0;

@@ -12,7 +12,8 @@ void runTimeLoop(SolverRun& run, Solver& solver, FunctionObjects& functions) {
     std::int64_t steps = 0;
     const auto state = [&] {
         return FunctionState{clock.time(), clock.step(),
-                             [&](std::string_view name) { return solver.field(name); }};
+                             [&](std::string_view name) { return solver.field(name); },
+                             [&](const Vec3& centre) { return solver.obstacleLoad(centre); }};
     };
     // A fresh start's first rows (a restart has them from the run it continues).
     if (!run.restarted()) functions.sample(state(), true);
@@ -45,6 +46,7 @@ void runTimeLoop(SolverRun& run, Solver& solver, FunctionObjects& functions) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
     std::vector<std::string> closing{solver.closing(steps, seconds), solver.stages().summary()};
+    for (const auto& line : functions.closing()) closing.push_back(line);
     run.finish(closing);
 }
 

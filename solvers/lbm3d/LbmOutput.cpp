@@ -42,6 +42,29 @@ void Output::continueEnergyHistory() {
     energyRate_.restoreFromCsv(case_->postProcessing() / "diagnostics.csv", comm_);
 }
 
+Vec3 Output::summedForce(const lbm::LatticeBoltzmann& lbm) const {
+    const Vec3 lattice = lbm.obstacleForce();
+    double summed[3] = {lattice[0], lattice[1], lattice[2]};
+    if (comm_.isParallel()) comm_.sum(std::span<double>(summed));
+    return setup_->units.forceToPhysical(Vec3(summed[0], summed[1], summed[2]));
+}
+
+ObstacleLoad Output::obstacleLoad(const lbm::LatticeBoltzmann& lbm, const Vec3& centre) const {
+    ObstacleLoad load;
+    load.force = summedForce(lbm);
+    const Vec3 lattice = lbm.obstacleMoment();
+    double summed[3] = {lattice[0], lattice[1], lattice[2]};
+    if (comm_.isParallel()) comm_.sum(std::span<double>(summed));
+    // The links' wall points x = origin + dx (p + 1/2) from cell-index coordinates p:
+    // Σ (x − c) × F = dx Σ p × F + (origin + dx/2 − c) × Σ F.
+    const Grid& g = case_->grid();
+    const double dx = setup_->units.dx();
+    const Vec3 offset = g.origin() + Vec3::Constant(0.5 * dx) - centre;
+    load.moment = dx * setup_->units.forceToPhysical(Vec3(summed[0], summed[1], summed[2])) +
+                  offset.cross(load.force);
+    return load;
+}
+
 void Output::updateFields(const lbm::LatticeBoltzmann& lbm) {
     physicalFields(lbm, setup_->units, rho_, U_, nullptr);
     // The units as fields.h5 records them (tau), so that postProcess derives the same p from a
@@ -65,10 +88,7 @@ Diagnostics Output::sample(double time, std::int64_t step, const lbm::LatticeBol
     in.nu = case_->physics().nu;
     in.spectral = spectral_.get();
     const Diagnostics d = computeDiagnostics(in, *slabs_, comm_);
-    const Vec3 lattice = lbm.obstacleForce();
-    double summed[3] = {lattice[0], lattice[1], lattice[2]};
-    if (comm_.isParallel()) comm_.sum(std::span<double>(summed));
-    const Vec3 force = setup_->units.forceToPhysical(Vec3(summed[0], summed[1], summed[2]));
+    const Vec3 force = summedForce(lbm);
     force_ = force;
     const std::string when =
         "step " + std::to_string(step) + " (time " + std::to_string(time) + ")";

@@ -7,6 +7,7 @@
 
 #include "LbmSetup.hpp"
 #include "diagnostics/EnergyRate.hpp"
+#include "functions/FunctionObject.hpp"
 #include "io/Csv.hpp"
 #include "output/DiagnosticsCsv.hpp"
 #include "parallel/Communicator.hpp"
@@ -37,8 +38,13 @@ public:
     const VectorField& U() const { return U_; }
     const ScalarField& p() const { return p_; } // p = (rho − rho0) c_s², physical units
     const Vec3& obstacleForce() const { return force_; }
+    // The force on the obstacles of the lattice's last step, summed over the ranks as sample()
+    // sums it (the same bits), and its moment about `centre` (physical units; collective).
+    ObstacleLoad obstacleLoad(const lbm::LatticeBoltzmann& lbm, const Vec3& centre) const;
 
 private:
+    Vec3 summedForce(const lbm::LatticeBoltzmann& lbm) const; // physical, over the ranks
+
     const Case* case_;
     const Setup* setup_;
     const parallel::SlabDecomposition* slabs_;

@@ -5,6 +5,7 @@
 
 #include "LbmFiles.hpp"
 #include "core/Loop.hpp"
+#include "initial/SetFieldsDict.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -121,9 +122,38 @@ const Field<double>* LbmSolver::field(std::string_view name) const {
 
 void LbmSolver::updateFields() { output_->updateFields(*lbm_); }
 
-std::optional<Vec3> LbmSolver::obstacleForce() const {
+std::optional<ObstacleLoad> LbmSolver::obstacleLoad(const Vec3& centre) {
     if (!obstacles_) return std::nullopt;
-    return output_->obstacleForce();
+    return output_->obstacleLoad(*lbm_, centre);
+}
+
+// lbm3dDict's referenceVelocity and referenceArea (forces.csv's), else the inlet's speed and the
+// solid regions' frontal area from their setFields shapes (not the staircase mask).
+ForceReference LbmSolver::forceReference() const {
+    ForceReference r;
+    r.dragDir = setup_.dragDirection;
+    if (setup_.referenceVelocity) {
+        r.velocity = setup_.referenceVelocity;
+        r.area = setup_.referenceArea;
+        r.velocitySource = "from lbm3dDict referenceVelocity";
+        r.areaSource = "from lbm3dDict referenceArea";
+    } else {
+        for (const auto& face : case_.grid().faces())
+            if (face.kind == BoundaryKind::inlet && face.velocity.norm() > 0) {
+                r.velocity = face.velocity.norm();
+                r.velocitySource = "from the inlet's speed";
+                break;
+            }
+    }
+    const SetFieldsDict dict = readSetFieldsDict(case_);
+    const ObstacleReference body = obstacleReference(dict.spec.regions, r.dragDir, case_.grid());
+    r.centre = body.centre;
+    r.length = body.length;
+    if (!r.area && body.area) {
+        r.area = body.area;
+        r.areaSource = "from " + body.description;
+    }
+    return r;
 }
 
 std::string LbmSolver::closing(std::int64_t steps, double seconds) const {

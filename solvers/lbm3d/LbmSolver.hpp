@@ -32,7 +32,9 @@ public:
     int diagnosticsInterval() const override { return setup_.diagnosticsInterval; }
     std::string closing(std::int64_t steps, double seconds) const override;
     const Field<double>* field(std::string_view name) const override;
-    std::optional<Vec3> obstacleForce() const override;
+    std::optional<ObstacleLoad> obstacleLoad(const Vec3& centre) override;
+    bool hasObstacles() const override { return obstacles_; }
+    ForceReference forceReference() const override;
     void updateFields() override;
 
 private:

@@ -12,3 +12,5 @@ fieldkit_integration_test(utilities_plots utilities/plots.sh TIMEOUT 60)
 fieldkit_integration_test(utilities_listTimes utilities/listtimes.sh TIMEOUT 60)
 fieldkit_integration_test(utilities_function_objects_in_run_and_postProcess
                           utilities/function_objects.sh TIMEOUT 120)
+fieldkit_integration_test(utilities_force_coefficients_match_forces_csv
+                          utilities/force_coefficients.sh TIMEOUT 120)

@@ -7,15 +7,20 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <array>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <numbers>
 
 #include "TempDir.hpp"
 #include "core/Error.hpp"
 #include "core/Loop.hpp"
 #include "functions/DerivedFields.hpp"
+#include "functions/FieldAverage.hpp"
+#include "functions/ForceCoefficients.hpp"
 #include "functions/PointSampler.hpp"
+#include "initial/Regions.hpp"
 #include "io/Csv.hpp"
 #include "io/FieldFile.hpp"
 
@@ -276,4 +281,170 @@ TEST(FunctionFiles, AppendAddsAndReplacesDatasetsOfAnExistingFile) {
     EXPECT_THROW(
         io::FieldFileWriter::append(path, Grid(Index3{4, 3, 3}, Vec3::Zero(), Vec3(1, 1, 1))),
         InputError);
+}
+
+namespace {
+
+FunctionSpec averageSpec(bool prime2Mean) {
+    FunctionSpec s;
+    s.name = "average";
+    s.type = FunctionType::fieldAverage;
+    s.typeName = "fieldAverage";
+    s.fields = {"U", "p"};
+    s.prime2Mean = prime2Mean;
+    return s;
+}
+
+// Drives a FieldAverage over samples (t_n, U = u_n, p = p_n) and returns what it writes.
+struct AverageRun {
+    Grid g{Index3{3, 2, 2}, Vec3::Zero(), Vec3(1, 1, 1)};
+    parallel::SlabDecomposition slabs{g, serial};
+    VectorField U{g, 3};
+    ScalarField p{g, 1};
+    test::TempDir dir;
+
+    std::map<std::string, Field<double>> run(const std::vector<double>& times,
+                                             const std::function<double(double, int)>& value) {
+        FieldLookup fields = [&](std::string_view n) -> const Field<double>* {
+            return n == "U" ? &U : n == "p" ? &p : nullptr;
+        };
+        FieldAverage average(averageSpec(true), fields, slabs, serial, dir.path / "none", 0.0);
+        for (double t : times) {
+            loopSerial(g.local(), [&](int i, int j, int k) {
+                for (int c = 0; c < 3; ++c) U(i, j, k, c) = value(t, c);
+                p(i, j, k) = value(t, 3);
+            });
+            average.sample({t, 0, fields, {}});
+        }
+        const fs::path file = dir.path / "fields.h5";
+        {
+            io::FieldFileWriter w(file, g, {times.back(), 1, "test"});
+            w.close();
+        }
+        io::FieldFileWriter w = io::FieldFileWriter::append(file, g);
+        average.write({times.back(), 0, fields, {}}, "t", &w);
+        w.close();
+        const io::FieldFileReader r(file, g);
+        std::map<std::string, Field<double>> out;
+        for (const auto& [name, nc] : std::vector<std::pair<std::string, int>>{
+                 {"UMean", 3}, {"UPrime2Mean", 6}, {"pMean", 1}, {"pPrime2Mean", 1}}) {
+            Field<double> f(g, nc);
+            r.read(name, f);
+            out.emplace(name, std::move(f));
+        }
+        averagingTime = r.attribute<double>("fieldAverage.average.averagingTime");
+        return out;
+    }
+    double averagingTime = 0;
+};
+
+} // namespace
+
+TEST(FieldAverage, AFieldConstantInTimeIsItsOwnMeanWithNoVariance) {
+    AverageRun a;
+    const auto out = a.run({0.1, 0.25, 0.3, 0.7}, [](double, int c) { return 1.5 - 0.7 * c; });
+    EXPECT_DOUBLE_EQ(a.averagingTime, 0.7);
+    loopSerial(a.g.local(), [&](int i, int j, int k) {
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.at("UMean")(i, j, k, c), 1.5 - 0.7 * c, 4e-16);
+        EXPECT_NEAR(out.at("pMean")(i, j, k), 1.5 - 2.1, 4e-16);
+        // Round-off of the squares (|x|^2 ~ 2): a few ulps of 2.
+        for (int t = 0; t < 6; ++t) EXPECT_NEAR(out.at("UPrime2Mean")(i, j, k, t), 0.0, 2e-15);
+        EXPECT_NEAR(out.at("pPrime2Mean")(i, j, k), 0.0, 2e-15);
+    });
+}
+
+TEST(FieldAverage, WeighsEachSampleByItsSpanAsOpenFoamDoes) {
+    // Samples at t = 0.1, 0.4, 0.5, 1.0 weigh 0.1, 0.3, 0.1, 0.5: mean = sum w x / sum w and
+    // prime2Mean = sum w x x' / sum w - mean mean' for x = (t, 2t^2, -1), p = sin t.
+    AverageRun a;
+    const std::vector<double> t{0.1, 0.4, 0.5, 1.0}, w{0.1, 0.3, 0.1, 0.5};
+    auto x = [](double s, int c) {
+        return c == 0 ? s : c == 1 ? 2 * s * s : c == 2 ? -1.0 : std::sin(s);
+    };
+    const auto out = a.run(t, x);
+    double mean[4] = {}, second[4][4] = {};
+    for (std::size_t n = 0; n < t.size(); ++n)
+        for (int c = 0; c < 4; ++c) {
+            mean[c] += w[n] * x(t[n], c);
+            for (int d = 0; d < 4; ++d) second[c][d] += w[n] * x(t[n], c) * x(t[n], d);
+        }
+    const int pairs[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+    const double cov = second[3][3] - mean[3] * mean[3];
+    EXPECT_NEAR(out.at("pMean")(1, 1, 1), mean[3], 1e-15);
+    EXPECT_NEAR(out.at("pPrime2Mean")(1, 1, 1), cov, 1e-15);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.at("UMean")(2, 0, 1, c), mean[c], 1e-15);
+    for (int q = 0; q < 6; ++q) {
+        const int c = pairs[q][0], d = pairs[q][1];
+        EXPECT_NEAR(out.at("UPrime2Mean")(2, 0, 1, q), second[c][d] - mean[c] * mean[d], 1e-15);
+    }
+}
+
+TEST(ForceCoefficients, SheddingFrequencyFromTheLiftsUpCrossings) {
+    // Cl = 0.05 + 0.3 sin(2 pi f t + 0.4), f = 1.7, sampled every 0.01 to t = 5: the
+    // interpolated up-crossings give f to the interpolation's error, far below 1e-3.
+    const double f = 1.7;
+    std::vector<double> t, cd, cl;
+    for (int n = 0; n <= 500; ++n) {
+        t.push_back(0.01 * n);
+        cd.push_back(1.3 + 0.01 * std::cos(4 * pi * f * t.back()));
+        cl.push_back(0.05 + 0.3 * std::sin(2 * pi * f * t.back() + 0.4));
+    }
+    const auto all = sheddingOf(t, cd, cl, std::nullopt);
+    ASSERT_TRUE(all);
+    EXPECT_EQ(all->periods, 7); // 8 up-crossings in 8.5 periods
+    EXPECT_NEAR(all->frequency, f, 1e-3 * f);
+    EXPECT_NEAR(all->liftAmplitude, 0.3, 1e-3);
+    EXPECT_NEAR(all->meanCd, 1.3, 1e-3);
+    // The last 3.6 time units hold 6 crossings (5 periods); the last 2.5 too few.
+    ASSERT_TRUE(sheddingOf(t, cd, cl, 3.6));
+    EXPECT_NEAR(sheddingOf(t, cd, cl, 3.6)->frequency, f, 1e-3 * f);
+    EXPECT_FALSE(sheddingOf(t, cd, cl, 2.5));
+    // Noise about zero is not shedding, and noise on a shedding lift does not add crossings.
+    std::vector<double> noise(t.size()), noisy(t.size());
+    for (std::size_t n = 0; n < t.size(); ++n) {
+        noise[n] = 1e-13 * ((n * 7919) % 13 - 6.0);
+        noisy[n] = cl[n] + 1e-3 * ((n * 7919) % 13 - 6.0);
+    }
+    EXPECT_FALSE(sheddingOf(t, cd, noise, std::nullopt));
+    ASSERT_TRUE(sheddingOf(t, cd, noisy, std::nullopt));
+    EXPECT_EQ(sheddingOf(t, cd, noisy, std::nullopt)->periods, 7);
+    EXPECT_NEAR(sheddingOf(t, cd, noisy, std::nullopt)->frequency, f, 3e-3 * f);
+}
+
+TEST(ForceCoefficients, FrontalAreasOfTheRegionShapes) {
+    std::array<FaceCondition, 6> faces{};
+    const Grid g(Index3{40, 20, 1}, Vec3::Zero(), Vec3(4, 2, 0.1), faces);
+    Region cylinder;
+    cylinder.name = "cylinder";
+    cylinder.shape = RegionShape::cylinder;
+    cylinder.centre = Vec3(1, 1, 0.05);
+    cylinder.radius = 0.1;
+    cylinder.solid = true;
+    // 2D: across the flow, 2 r times the one-cell span.
+    const ObstacleReference c = obstacleReference({cylinder}, Vec3::UnitX(), g);
+    ASSERT_TRUE(c.area && c.length && c.centre);
+    EXPECT_DOUBLE_EQ(*c.area, 2 * 0.1 * 0.1);
+    EXPECT_DOUBLE_EQ(*c.length, 0.2);
+    EXPECT_EQ(*c.centre, cylinder.centre);
+    Region ball = cylinder;
+    ball.shape = RegionShape::sphere;
+    EXPECT_DOUBLE_EQ(*obstacleReference({ball}, Vec3::UnitX(), g).area, pi * 0.01);
+    Region box;
+    box.name = "box";
+    box.shape = RegionShape::box;
+    box.min = Vec3(1, 0.5, -1);
+    box.max = Vec3(1.5, 0.8, 1); // clipped to the domain along z: 0.1
+    box.solid = true;
+    EXPECT_NEAR(*obstacleReference({box}, Vec3::UnitX(), g).area, 0.3 * 0.1, 1e-15);
+    EXPECT_NEAR(*obstacleReference({box}, Vec3(0.6, 0.8, 0), g).area,
+                0.6 * 0.3 * 0.1 + 0.8 * 0.5 * 0.1, 1e-15);
+    // Two bodies: their areas add; a region that is not solid counts nothing.
+    Region open = ball;
+    open.solid = false;
+    EXPECT_DOUBLE_EQ(*obstacleReference({cylinder, ball, open}, Vec3::UnitX(), g).area,
+                     2 * 0.1 * 0.1 + pi * 0.01);
+    Region stl;
+    stl.shape = RegionShape::stl;
+    stl.solid = true;
+    EXPECT_FALSE(obstacleReference({cylinder, stl}, Vec3::UnitX(), g).area);
 }

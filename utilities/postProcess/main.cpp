@@ -161,14 +161,17 @@ int main(int argc, char* argv[]) {
             if (std::find(derived.begin(), derived.end(), name) != derived.end()) return nullptr;
             return stored.find(name);
         };
-        FunctionObjects functions(c, specs, slabs, serial, lookup, times.front().value, true);
+        FunctionSource source;
+        source.fields = lookup;
+        FunctionObjects functions(c, specs, slabs, serial, source, times.front().value,
+                                  times.front().path, true);
         for (const auto& line : functions.describe())
             std::cout << "Function object " << line << '\n';
 
         for (std::size_t n = 0; n < times.size(); ++n) {
             const io::TimeEntry& t = times[n];
             if (n > 0) stored.read(t);
-            const FunctionState state{stored.meta().time, stored.meta().step, lookup};
+            const FunctionState state{stored.meta().time, stored.meta().step, lookup, {}};
             functions.sample(state, true);
             if (!writesFields(specs)) {
                 functions.write(t.path, t.name, state);

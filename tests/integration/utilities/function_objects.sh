@@ -5,7 +5,9 @@
 #    carry them (VTK's readers);
 #  - postProcess -func on the stored times gives the in-run values bit for bit (the probe rows
 #    of the written times, the lines, the derived datasets);
-#  - a restart from 0.1 continues the probe files byte for byte and rewrites the lines after it;
+#  - fieldAverage writes UMean, UPrime2Mean, pMean, pPrime2Mean into each written time;
+#  - a restart from 0.1 continues the probe files byte for byte, rewrites the lines after it and
+#    continues the averages bit for bit (the whole fields.h5 of 0.2 equal);
 #  - fieldDiagnostics' columns do not change with the derived omega in the files;
 #  - mistakes in the sections are one clear line and exit 1.
 source "$(dirname "$0")/common.sh"
@@ -41,6 +43,12 @@ type = lambda2
 
 [functions.magU]
 type = magU
+
+[functions.average]
+type = fieldAverage
+fields = U p
+prime2Mean = true
+timeStart = 0.05
 DICT
   "$FIELDKIT_BIN/setFields" -case "$1" >"$1/log.setFields"
 }
@@ -56,14 +64,14 @@ for f in U p; do
 done
 for t in 0.1 0.2; do
   for f in U p; do [ -f "run/postProcessing/centreLine/$t/$f.csv" ] || fail "no centreLine/$t/$f.csv"; done
-  for d in omega Q lambda2 magU; do
+  for d in omega Q lambda2 magU UMean UPrime2Mean pMean pPrime2Mean; do
     h5ls "run/$t/fields.h5" | grep -q "^$d " || fail "$t/fields.h5 has no $d"
   done
 done
 $py "$here/check_xdmf.py" run
 "$FIELDKIT_BIN/toVTK" -case run >run/log.toVTK
-$py "$here/check_vtk.py" run --times 0 0.1 0.2 --fields U rho omega Q lambda2 magU \
-  --fields-at 0 U p solid
+$py "$here/check_vtk.py" run --times 0 0.1 0.2 --fields U rho omega Q lambda2 magU UMean UPrime2Mean \
+  pMean pPrime2Mean --fields-at 0 U p solid
 
 # Offline on the stored times: the same values, bit for bit.
 cp -r run offline
@@ -111,6 +119,10 @@ for f in U p; do
     fail "centreLine/0.2/$f.csv after a restart differs"
 done
 [ ! -e restart/postProcessing/centreLine/0.3 ] || fail "the restart kept a set after its start time"
+$py "$FIELDKIT_SOURCE/tests/integration/mpi/compare_h5.py" run/0.2/fields.h5 restart/0.2/fields.h5 ||
+  fail "0.2/fields.h5 after a restart (the averages with it) differs from the uninterrupted run's"
+grep -q "fieldAverage average: UMean UPrime2Mean pMean pPrime2Mean every 1 step from time 0.05, continued from the start time" \
+  restart/log.lbm3d.2 || fail "the restart's log does not say the average continues"
 
 # fieldDiagnostics reads U and rho, whatever derived datasets a time holds.
 make_case plain
@@ -134,5 +146,6 @@ bad $'[functions.p]\ntype = probes\npoints = (0.5 0.5 0.5)\nfields = U vorticity
 bad $'[functions.l]\ntype = lines\nstart = 0 0 0\nend = 1 1 1\nnPoints = 5\npoints = (1 1 1)' "functions.l.points.*only the keys of type = lines"
 bad $'[functions.q]\ntype = curl' "functions.q.type"
 bad $'[functions.q]\ntype = Q\ninterval = 3' "functions.q.interval.*only the keys of type = Q"
+expect_error "fieldAverage runs in the solver only" "$FIELDKIT_BIN/postProcess" -case run -func average
 expect_error "-func nothing: no \[functions.nothing\]" "$FIELDKIT_BIN/postProcess" -case run -func nothing
 echo "function_objects: ok"
