@@ -14,6 +14,13 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
+// "x y z", as the dictionaries write a vector.
+std::string words(const Vec3& v) {
+    std::ostringstream o;
+    o << v[0] << ' ' << v[1] << ' ' << v[2];
+    return o.str();
+}
+
 // The default lift direction: y, or z when the drag is along y, made normal to the drag.
 Vec3 defaultLift(const Vec3& drag) {
     const Vec3 e =
@@ -127,7 +134,7 @@ ForceCoefficients::ForceCoefficients(FunctionSpec spec, const ForceReference& de
     const auto folder = postProcessing / s.name;
     std::ostringstream refs;
     refs << "q = rho U^2 / 2 with rho " << rho << ", U " << velocity_ << "; A " << area_ << "; L "
-         << length_ << "; moments about (" << centre_.transpose() << ")";
+         << length_ << "; moments about (" << words(centre_) << ")";
     const std::vector<std::string> comments{
         "forceCoefficients " + s.name +
             ": Cd = F.e_d/(q A), Cl = F.e_l/(q A), Cs = F.e_s/(q A), e_s = e_d x e_l; CmRoll = "
@@ -184,8 +191,8 @@ std::string ForceCoefficients::describe() const {
     std::ostringstream o;
     o << "forceCoefficients " << spec().name << ": every " << spec().interval << " step"
       << (spec().interval == 1 ? "" : "s") << ", U " << velocity_ << ", A " << area_ << ", L "
-      << length_ << ", drag (" << drag_.transpose() << "), lift (" << lift_.transpose()
-      << "), moments about (" << centre_.transpose() << ")" << sources_;
+      << length_ << ", drag (" << words(drag_) << "), lift (" << words(lift_)
+      << "), moments about (" << words(centre_) << ")" << sources_;
     return o.str();
 }
 

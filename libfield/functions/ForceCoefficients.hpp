@@ -43,6 +43,7 @@ public:
                       const std::filesystem::path& postProcessing, const Dictionary& controlDict,
                       const parallel::Communicator& comm);
     bool samplesInTime() const override { return true; }
+    bool samplesFields() const override { return false; } // the load, not the fields
     void sample(const FunctionState& state) override;
     void write(const FunctionState& state, const std::string& timeName,
                io::FieldFileWriter* fields) override;

@@ -55,6 +55,9 @@ public:
 
     // Whether it records rows in time (sample() at its interval); else it acts at writes.
     virtual bool samplesInTime() const { return false; }
+    // Whether sample() reads the state's fields (so a solver that derives them at its own
+    // samples only, lbm3d, must bring them up to date first); forceCoefficients does not.
+    virtual bool samplesFields() const { return samplesInTime(); }
     // One row per time series (collective; rank 0 writes).
     virtual void sample(const FunctionState& state) { (void)state; }
     // At a written time named timeName: its derived fields into fields (the time's fields.h5,

@@ -102,6 +102,12 @@ bool FunctionObjects::sampleDue(std::int64_t step, double time) const {
     return false;
 }
 
+bool FunctionObjects::fieldsDue(std::int64_t step, double time) const {
+    for (std::size_t n = 0; n < objects_.size(); ++n)
+        if (objects_[n]->samplesFields() && due(n, step, time)) return true;
+    return false;
+}
+
 void FunctionObjects::sample(const FunctionState& state, bool all) {
     for (std::size_t n = 0; n < objects_.size(); ++n) {
         if (!objects_[n]->samplesInTime() || !(all || due(n, state.step, state.time))) continue;

@@ -45,6 +45,8 @@ public:
     std::vector<std::string> describe() const;
     // Whether a sampling object is due after the step that reached (step, time).
     bool sampleDue(std::int64_t step, double time) const;
+    // Whether one of those due reads the fields (not only the obstacles' load).
+    bool fieldsDue(std::int64_t step, double time) const;
     // Samples the objects due (all of them when `all`, e.g. at the start time); collective.
     void sample(const FunctionState& state, bool all = false);
     // The written time dir (its hidden temporary while it is being written) named timeName:

@@ -154,7 +154,7 @@ void Lines::plot(const std::string& field, int nc, const std::vector<double>& va
         rows.push_back(std::move(row));
     }
     GnuplotScript script(900, 600);
-    script << "set grid\nset key outside right\nset xlabel 'distance along the line'\n";
+    script << "set grid\nset key top left box opaque\nset xlabel 'distance along the line'\n";
     script.datablock("line", rows);
     const bool withReference = !reference_.empty() && field == s.fields.front();
     if (withReference) {

@@ -29,7 +29,7 @@ void runTimeLoop(SolverRun& run, Solver& solver, FunctionObjects& functions) {
         const bool sampled = writeNow || clock.step() % solver.diagnosticsInterval() == 0;
         if (sampled) solver.sample();
         if (functions.sampleDue(clock.step(), clock.time())) {
-            if (!sampled) solver.updateFields();
+            if (!sampled && functions.fieldsDue(clock.step(), clock.time())) solver.updateFields();
             functions.sample(state());
         }
         if (writeNow) {

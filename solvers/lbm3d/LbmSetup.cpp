@@ -45,8 +45,13 @@ Setup readSetup(const Case& c) {
     if (std::abs(h[1] - h[0]) > 1e-12 * h[0] || std::abs(h[2] - h[0]) > 1e-12 * h[0])
         throw c.meshDict().error("length", "a box with the same cell size on every axis (the "
                                            "lattice is cubic); length / cells differ per axis");
+    const auto physical = c.dir() / "constant" / "physicalProperties";
+    // A missing file would read as nu = 0 (the inviscid solvers' default): say what is missing.
+    if (!std::filesystem::exists(physical))
+        throw InputError(physical.string() +
+                         ": not found; lbm3d needs the fluid's viscosity there (nu = ..., > 0)");
     if (!(phys.nu > 0))
-        throw InputError((c.dir() / "constant/physicalProperties").string() +
+        throw InputError(physical.string() +
                          ": key 'nu': value 0 gives tau = 0.5; expected nu > 0 (lbm3d needs "
                          "tau = 1/2 + 3 nu deltaT/dx^2 > 1/2)");
     if (d.isSet("tau")) {

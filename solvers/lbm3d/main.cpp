@@ -10,6 +10,7 @@
 #include "applications/Registry.hpp"
 #include "applications/lbm3d/Lbm3dCase.hpp"
 #include "case/CommandLine.hpp"
+#include "initial/SetFieldsDict.hpp"
 #include "run/SolverMain.hpp"
 
 using namespace fieldkit;
@@ -22,6 +23,8 @@ Application lbm3dApplication() {
         "lbm3d", "Lattice Boltzmann flow (D3Q19/D3Q27; BGK, TRT, regularized, collisionless) "
                  "with walls, lids, inlets, outlets, obstacles and body forces.");
     app.dictionaries.push_back(lbm3dDictSchema());
+    // Its solid regions give forceCoefficients' default area, centre and length.
+    app.dictionaries.push_back(setFieldsDictSchema());
     app.acceptsParallel = true;
     return app;
 }

@@ -28,3 +28,7 @@ fieldkit_integration_test(lbm3d_validation_sphere_drag_re100 lbm3d/validation_sp
   ARGS 100 ENV SPHERE_OBSTACLE=bouzidi SPHERE_PRECISION=float "SPHERE_WIDTHS=3 4 6")
 fieldkit_integration_test(lbm3d_consistent_start_taylor_green lbm3d/tgv_consistent_start.sh TIMEOUT 120)
 fieldkit_integration_test(lbm3d_mach_warning_once lbm3d/mach_warning.sh TIMEOUT 60)
+# A lines function object with Ghia's centre line as its reference curve (issue 19).
+fieldkit_integration_test(lbm3d_cavity2d_re100_centre_line_against_ghia lbm3d/cavity2d_ghia.sh TIMEOUT 120)
+# The cylinder at Re = 100 at two blockages, St and Cd extrapolated to D/H = 0 (about 25 min).
+fieldkit_integration_test(lbm3d_validation_cylinder2d_re100 lbm3d/validation_cylinder2d.sh LONG TIMEOUT 7200)

@@ -41,3 +41,7 @@ foreach(solver lbm3d pic3d vortex3d)
                             TIMEOUT 180 ARGS ${solver} ${MPIEXEC_EXECUTABLE} 2)
   set_tests_properties(mpi_${solver}_time_keeping_exact_restarts PROPERTIES LABELS mpi PROCESSORS 2)
 endforeach()
+# Function objects on 2 and 3 ranks against the serial run (issue 19).
+fieldkit_integration_test(mpi_function_objects_match_serial mpi/function_objects_parallel.sh
+                          TIMEOUT 180 ARGS ${MPIEXEC_EXECUTABLE})
+set_tests_properties(mpi_function_objects_match_serial PROPERTIES LABELS mpi PROCESSORS 2)

@@ -6,12 +6,12 @@
 // For each selected time: mass, momenta and kinetic energy from particles.h5 when it exists
 // (with APIC's affine part of the angular momentum when the particles carry C, D_p from
 // pic3dDict's kernel), else from the grid velocity U (density from a rho dataset, else
-// physicalProperties' rho); vorticity from an omega dataset when there is one (adding
-// maxDivergenceOmega) when the solver keeps omega as state (vortex3d), else the curl of U (a
-// function object's derived omega changes no column). Writes postProcessing/fieldDiagnostics.csv
-// (the selected times' rows added to, or replacing, the file's earlier rows: `-latestTime` keeps
-// the others) and prints the table. Spectral curls are planned with FFTW_ESTIMATE: a solver's
-// measured plans differ from them by round-off only.
+// physicalProperties' rho in the fluid cells: none in the cells a solid dataset marks); vorticity
+// from an omega dataset when there is one (adding maxDivergenceOmega) when the solver keeps omega
+// as state (vortex3d), else the curl of U (a function object's derived omega changes no column).
+// Writes postProcessing/fieldDiagnostics.csv (the selected times' rows added to, or replacing, the
+// file's earlier rows: `-latestTime` keeps the others) and prints the table. Spectral curls are
+// planned with FFTW_ESTIMATE: a solver's measured plans differ from them by round-off only.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -74,7 +74,17 @@ Sample sampleOf(const Case& c, const io::TimeEntry& t, Spectral* spectral,
     if (applicationOf(c).vorticityIsState && fields.has("omega"))
         fields.read("omega", omega.emplace(g, 3));
     std::optional<ScalarField> rho;
-    if (fields.has("rho")) fields.read("rho", rho.emplace(g, 1));
+    if (fields.has("rho")) {
+        fields.read("rho", rho.emplace(g, 1));
+    } else if (fields.has("solid")) {
+        // A start time with obstacles and no density (setFields'): the fluid at rho0, nothing in
+        // the solid cells, as the solver's own row counts them.
+        Field<std::uint8_t> solid(g, 1);
+        fields.read("solid", solid);
+        rho.emplace(g, 1);
+        for (std::size_t n = 0; n < std::size_t(g.cellCount()); ++n)
+            rho->data()[n] = solid.data()[n] ? 0.0 : c.physics().rho;
+    }
 
     std::optional<ParticleSet> particles;
     if (std::filesystem::exists(t.path / "particles.h5"))

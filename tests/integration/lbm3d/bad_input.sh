@@ -1,6 +1,7 @@
 #!/bin/bash
 # Bad input stops lbm3d before any work with exit status 1 and one line naming the problem:
-# tau <= 1/2, a lattice Mach number above 0.3, nu = 0, an unknown streaming; interpolated
+# tau <= 1/2, a lattice Mach number above 0.3, nu = 0, no physicalProperties, an unknown
+# streaming; interpolated
 # bounce-back on obstacles without their signed distance (a start time from before setFields
 # wrote solidDistance).
 set -uo pipefail
@@ -20,6 +21,10 @@ expect_error "tau" --lbm3dDict.tau=0.5
 expect_error "Mach number" --controlDict.deltaT=0.05
 expect_error "nu" --physicalProperties.nu=0
 expect_error "streaming.*twoLattice" --lbm3dDict.streaming=AA
+# No constant/physicalProperties: its nu is missing, not 0.
+mv c/constant/physicalProperties c/constant/physicalProperties.off
+expect_error "physicalProperties: not found; lbm3d needs the fluid's viscosity"
+mv c/constant/physicalProperties.off c/constant/physicalProperties
 /usr/bin/python3 "$here/make_case.py" s 8 1 0.01 0.1 0.05 0.0025 solid
 /usr/bin/python3 -c 'import h5py; del h5py.File("s/0/fields.h5", "a")["solidDistance"]'
 "$FIELDKIT_BIN/lbm3d" -case s --lbm3dDict.obstacleBoundary=bouzidi > out.log 2> err.log

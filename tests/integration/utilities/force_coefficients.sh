@@ -6,6 +6,8 @@
 #  - by symmetry the lift, the side force and every moment about the sphere's centre vanish to
 #    round-off; about the origin the moment is c × F: CmYaw = Cd c_y / L, CmPitch = -Cd c_z / L
 #    (c = (0.5, 0.5, 0.5), L = 2 r = 0.25, the default length);
+#  - fieldDiagnostics agrees with the solver's rows at every written time, the start included
+#    (the solid cells hold no fluid there either);
 #  - a restart from 0.1 continues coefficients.csv and strouhal.csv byte for byte;
 #  - a case without obstacles, a lift along the drag, and postProcess asked for it are one line.
 source "$(dirname "$0")/common.sh"
@@ -66,6 +68,10 @@ for r in origin:
 print("\n".join(bad[:10]) or f"Cd equals forces.csv's at {len(common)} rows; moments as c x F")
 sys.exit(1 if bad else 0)
 PY
+
+# fieldDiagnostics counts the start time's fluid cells only, as the solver's first row does.
+"$FIELDKIT_BIN/fieldDiagnostics" -case run >/dev/null
+$py "$here/compare_diagnostics.py" run --after -1 --min-rows 3
 
 make_case restart
 sed -i 's/^endTime = .*/endTime = 0.1/' restart/system/controlDict

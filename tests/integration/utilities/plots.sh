@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # plotDiagnostics and plotSlice draw non-empty PNGs of the requested size, over a reference
-# curve; unknown columns, fields and components are one clear line and draw nothing.
+# curve (plotSlice: a canvas of the plane's shape, one picture per selected time); unknown
+# columns, fields and components are one clear line and draw nothing.
 source "$(dirname "$0")/common.sh"
 $py "$here/make_case.py" tgv --cells 16 16 16 --times 0 0.5 1 1.5
 "$FIELDKIT_BIN/fieldDiagnostics" -case tgv >/dev/null
@@ -19,11 +20,16 @@ $py "$here/check_png.py" "$(cat plot.txt)" 900 600
 "$FIELDKIT_BIN/plotDiagnostics" -case tgv >all.txt
 [ "$(wc -l <all.txt)" -eq 12 ] || fail "plotDiagnostics plotted $(wc -l <all.txt) columns"
 
+# A square plane: 900 wide, 140 + 680 high (the canvas follows the plane's aspect ratio).
 "$FIELDKIT_BIN/plotSlice" -case tgv -field U >slice.txt
-$py "$here/check_png.py" "$(cat slice.txt)" 800 720
+$py "$here/check_png.py" "$(cat slice.txt)" 900 820
 grep -q "postProcessing/U_magnitude_z3.14159_1.5.png" slice.txt || fail "slice name $(cat slice.txt)"
 "$FIELDKIT_BIN/plotSlice" -case tgv -field p -plane x=1 -time 0.5 >slice.txt
-$py "$here/check_png.py" "$(cat slice.txt)" 800 720
+$py "$here/check_png.py" "$(cat slice.txt)" 900 820
+# A range of times: one picture each.
+"$FIELDKIT_BIN/plotSlice" -case tgv -field U -component x -time 0.5:1.5 >slices.txt
+[ "$(wc -l <slices.txt)" -eq 3 ] || fail "plotSlice -time 0.5:1.5 drew $(wc -l <slices.txt) pictures"
+for t in 0.5 1 1.5; do grep -q "U_x_z3.14159_$t.png" slices.txt || fail "no picture of time $t"; done
 
 before=$(ls tgv/postProcessing | wc -l)
 expect_error "no column 'nope'; the columns are: time mass" \
