@@ -30,10 +30,10 @@ const std::map<FunctionType, std::vector<std::string>> keysOfType{
     {FunctionType::Q, {}},
     {FunctionType::magU, {}},
     {FunctionType::lambda2, {}},
-    {FunctionType::fieldAverage, {"interval", "fields", "prime2Mean", "timeStart"}},
+    {FunctionType::fieldAverage, {"interval", "timeInterval", "fields", "prime2Mean", "timeStart"}},
     {FunctionType::forceCoefficients,
-     {"interval", "liftDir", "dragDir", "centre", "referenceVelocity", "referenceArea",
-      "referenceLength", "strouhalWindow"}}};
+     {"interval", "timeInterval", "liftDir", "dragDir", "centre", "referenceVelocity",
+      "referenceArea", "referenceLength", "strouhalWindow"}}};
 const std::map<FunctionType, std::vector<std::string>> requiredOfType{
     {FunctionType::probes, {"points"}}, {FunctionType::lines, {"start", "end", "nPoints"}}};
 
@@ -107,11 +107,14 @@ void addFunctionKeys(DictionarySchema& s, const std::vector<std::string>& names)
         s.choice(f + "type", functionTypeNames(), "",
                  "the function object: probes, lines (sampled fields in postProcessing/" + name +
                      "/), a derived field or fieldAverage (written into each time's fields.h5)");
-        s.optional<int>(f + "interval", 1, "probes, fieldAverage: steps between samples",
+        s.optional<int>(f + "interval", 1,
+                        "probes, fieldAverage, forceCoefficients: steps between samples",
                         atLeast(1));
-        s.optionalNoDefault<double>(f + "timeInterval",
-                                    "probes: simulated time between samples (instead of interval)",
-                                    positive());
+        s.optionalNoDefault<double>(
+            f + "timeInterval",
+            "probes, fieldAverage, forceCoefficients: simulated time between "
+            "samples (instead of interval)",
+            positive());
         s.optional<std::string>(f + "fields", "U",
                                 "probes, lines, fieldAverage: the fields sampled (U p ...)");
         s.optionalNoDefault<std::string>(f + "points", "probes: the points, (x y z) (x y z) ...");

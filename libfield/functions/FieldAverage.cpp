@@ -101,7 +101,7 @@ std::string FieldAverage::describe() const {
     o << "fieldAverage " << spec().name << ":";
     for (const auto& a : averages_)
         o << " " << a.mean.name() << (a.prime2Mean ? " " + a.prime2Mean->name() : "");
-    o << " every " << spec().interval << " step" << (spec().interval == 1 ? "" : "s");
+    o << " " << sampleSchedule(spec());
     if (spec().timeStart) o << " from time " << *spec().timeStart;
     if (continued_)
         o << ", continued from the start time (averaging time " << averagingTime_ << ")";

@@ -189,10 +189,9 @@ void ForceCoefficients::flush() {
 
 std::string ForceCoefficients::describe() const {
     std::ostringstream o;
-    o << "forceCoefficients " << spec().name << ": every " << spec().interval << " step"
-      << (spec().interval == 1 ? "" : "s") << ", U " << velocity_ << ", A " << area_ << ", L "
-      << length_ << ", drag (" << words(drag_) << "), lift (" << words(lift_)
-      << "), moments about (" << words(centre_) << ")" << sources_;
+    o << "forceCoefficients " << spec().name << ": " << sampleSchedule(spec()) << ", U "
+      << velocity_ << ", A " << area_ << ", L " << length_ << ", drag (" << words(drag_)
+      << "), lift (" << words(lift_) << "), moments about (" << words(centre_) << ")" << sources_;
     return o.str();
 }
 

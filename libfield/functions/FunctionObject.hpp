@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -46,6 +47,16 @@ struct FunctionState {
     FieldLookup fields;
     ObstacleLoadAbout load; // null: no obstacles
 };
+
+// "every 10 steps", "every 0.5 time units": when a sampling object samples.
+inline std::string sampleSchedule(const FunctionSpec& s) {
+    if (s.timeInterval) {
+        std::ostringstream o;
+        o << "every " << *s.timeInterval << " time units";
+        return o.str();
+    }
+    return "every " + std::to_string(s.interval) + (s.interval == 1 ? " step" : " steps");
+}
 
 class FunctionObject {
 public:

@@ -105,12 +105,8 @@ void Probes::flush() {
 
 std::string Probes::describe() const {
     std::ostringstream o;
-    o << "probes " << spec().name << ": " << spec().points.size() << " points, every ";
-    if (spec().timeInterval)
-        o << *spec().timeInterval << " time units";
-    else
-        o << spec().interval << " step" << (spec().interval == 1 ? "" : "s");
-    o << ", into postProcessing/" << spec().name << "/";
+    o << "probes " << spec().name << ": " << spec().points.size() << " points, "
+      << sampleSchedule(spec()) << ", into postProcessing/" << spec().name << "/";
     return o.str();
 }
 

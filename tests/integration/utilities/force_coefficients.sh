@@ -8,6 +8,7 @@
 #    (c = (0.5, 0.5, 0.5), L = 2 r = 0.25, the default length);
 #  - fieldDiagnostics agrees with the solver's rows at every written time, the start included
 #    (the solid cells hold no fluid there either);
+#  - with timeInterval 0.05 a row at the start and at the first step of each interval;
 #  - a restart from 0.1 continues coefficients.csv and strouhal.csv byte for byte;
 #  - a case without obstacles, a lift along the drag, and postProcess asked for it are one line.
 source "$(dirname "$0")/common.sh"
@@ -28,6 +29,10 @@ interval = 8
 [functions.aboutOrigin]
 type = forceCoefficients
 centre = 0 0 0
+
+[functions.coarse]
+type = forceCoefficients
+timeInterval = 0.05
 DICT
   "$FIELDKIT_BIN/setFields" -case "$1" >"$1/log.setFields"
 }
@@ -48,12 +53,19 @@ def rows(path):
 forces = {r["time"]: r["Cd"] for r in rows("run/postProcessing/forces.csv")}
 coeff = rows("run/postProcessing/forces/coefficients.csv")
 origin = rows("run/postProcessing/aboutOrigin/coefficients.csv")
+coarse = rows("run/postProcessing/coarse/coefficients.csv")
 bad = []
 common = [r for r in coeff if r["time"] in forces]
 if len(common) < 8: bad.append(f"only {len(common)} rows in common with forces.csv")
 for r in common:
     if r["Cd"] != forces[r["time"]]: bad.append(f"t {r['time']}: Cd {r['Cd']} != forces.csv {forces[r['time']]}")
 if len(origin) != 65: bad.append(f"aboutOrigin: {len(origin)} rows, expected t = 0 and 64 steps")
+# timeInterval 0.05: t = 0 and the first step of each interval after it (steps 16, 32, 48, 64).
+everyStep = {r["time"]: r["Cd"] for r in origin}
+if [r["time"] for r in coarse] != [origin[n]["time"] for n in (0, 16, 32, 48, 64)]:
+    bad.append(f"coarse: rows at {[r['time'] for r in coarse]}, expected steps 0, 16, 32, 48, 64")
+for r in coarse:
+    if everyStep.get(r["time"]) != r["Cd"]: bad.append(f"coarse: Cd at {r['time']} differs")
 for r in coeff:
     cd = float(r["Cd"])
     for c in ("Cl", "Cs", "CmRoll", "CmPitch", "CmYaw"):
