@@ -12,7 +12,10 @@
 # while the points below y = 0.75 agree to 1.6e-3 U.
 # Usage: cavity2d_ghia.sh [N N]   (default: 32 64)
 source "$(dirname "$0")/../utilities/common.sh"
+# The shared reference where the checkout has ../shared beside it, else the copy kept with the
+# test (the same table, with one header line more).
 reference=${FIELDKIT_REFERENCE:-$FIELDKIT_SOURCE/../shared/reference}/cavity2d_ghia_re100_u.dat
+[ -f "$reference" ] || reference="$FIELDKIT_SOURCE/tests/integration/lbm3d/data/cavity2d_ghia_re100_u.dat"
 [ -f "$reference" ] || fail "no reference file $reference"
 sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(32 64)
