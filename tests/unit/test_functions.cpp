@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -342,11 +343,15 @@ struct AverageRun {
 
 TEST(FieldAverage, AFieldConstantInTimeIsItsOwnMeanWithNoVariance) {
     AverageRun a;
-    const auto out = a.run({0.1, 0.25, 0.3, 0.7}, [](double, int c) { return 1.5 - 0.7 * c; });
+    const auto x = [](double, int c) { return 1.5 - 0.7 * c; };
+    const auto out = a.run({0.1, 0.25, 0.3, 0.7}, x);
     EXPECT_DOUBLE_EQ(a.averagingTime, 0.7);
+    // Each of the four updates α m + β x rounds twice: within a few ulps of the value.
+    const double ulps = 4 * std::numeric_limits<double>::epsilon();
     loopSerial(a.g.local(), [&](int i, int j, int k) {
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.at("UMean")(i, j, k, c), 1.5 - 0.7 * c, 4e-16);
-        EXPECT_NEAR(out.at("pMean")(i, j, k), 1.5 - 2.1, 4e-16);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(out.at("UMean")(i, j, k, c), x(0, c), ulps * std::abs(x(0, c)));
+        EXPECT_NEAR(out.at("pMean")(i, j, k), x(0, 3), ulps * std::abs(x(0, 3)));
         // Round-off of the squares (|x|^2 ~ 2): a few ulps of 2.
         for (int t = 0; t < 6; ++t) EXPECT_NEAR(out.at("UPrime2Mean")(i, j, k, t), 0.0, 2e-15);
         EXPECT_NEAR(out.at("pPrime2Mean")(i, j, k), 0.0, 2e-15);
