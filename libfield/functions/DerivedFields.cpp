@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <utility>
 
 #include "core/Loop.hpp"
 #include "diagnostics/Diagnostics.hpp"
@@ -16,6 +17,11 @@ Mat3 gradientAt(const FieldView<const double>& g, int i, int j, int k) {
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) G(r, c) = g(i, j, k, 3 * r + c);
     return G;
+}
+
+// The symmetric (strain rate) and antisymmetric (rotation) parts of a velocity gradient.
+std::pair<Mat3, Mat3> strainAndRotation(const Mat3& G) {
+    return {0.5 * (G + G.transpose()), 0.5 * (G - G.transpose())};
 }
 
 } // namespace
@@ -48,9 +54,7 @@ void qCriterion(const GradientField& gradU, ScalarField& q) {
     const auto g = gradU.view();
     auto out = q.view();
     parallelFor(gradU.interior(), [&](int i, int j, int k) {
-        const Mat3 G = gradientAt(g, i, j, k);
-        const Mat3 S = 0.5 * (G + G.transpose());
-        const Mat3 W = 0.5 * (G - G.transpose());
+        const auto [S, W] = strainAndRotation(gradientAt(g, i, j, k));
         out(i, j, k) = 0.5 * (W.squaredNorm() - S.squaredNorm());
     });
 }
@@ -59,9 +63,7 @@ void lambda2(const GradientField& gradU, ScalarField& l2) {
     const auto g = gradU.view();
     auto out = l2.view();
     parallelFor(gradU.interior(), [&](int i, int j, int k) {
-        const Mat3 G = gradientAt(g, i, j, k);
-        const Mat3 S = 0.5 * (G + G.transpose());
-        const Mat3 W = 0.5 * (G - G.transpose());
+        const auto [S, W] = strainAndRotation(gradientAt(g, i, j, k));
         const Mat3 M = S * S + W * W;
         Eigen::SelfAdjointEigenSolver<Mat3> eigen;
         eigen.computeDirect(M, Eigen::EigenvaluesOnly);
