@@ -2,12 +2,15 @@
 // particles per cell, sorted by cell, for every kernel and scheme on 1 and 2 threads.
 //   build-particles/bin/benchmarks/bench_transfer --benchmark_counters_tabular=true
 // Arguments of each case: kernel (0 linear, 1 quadratic, 2 cubic), affine or scheme, threads.
+// The faces* cases are the staggered grid's transfers (particles/FaceTransfer.hpp), beside the
+// cell-centred ones in the same run.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <random>
 #include <string>
 
+#include "particles/FaceTransfer.hpp"
 #include "particles/ParticleSort.hpp"
 #include "particles/Transfer.hpp"
 
@@ -92,6 +95,36 @@ void gridToParticleThroughput(benchmark::State& state) {
                    std::to_string(state.range(2)) + " threads");
 }
 
+void particleToFacesThroughput(benchmark::State& state) {
+    const KernelType kernel = kernelOf(state.range(0));
+    const bool affine = state.range(1) != 0;
+    omp_set_num_threads(int(state.range(2)));
+    const ParticleSet& p = benchParticles(affine);
+    VectorField m = makeVectorField(benchGrid()), u = makeVectorField(benchGrid());
+    for (auto _ : state) {
+        particleToFaces(p, kernel, affine, m, u);
+        benchmark::DoNotOptimize(u.data());
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(p.size()));
+    state.SetLabel(std::string(toString(kernel)) + (affine ? " apic" : " pic/flip") +
+                   " on faces, " + std::to_string(state.range(2)) + " threads");
+}
+
+void facesToParticlesThroughput(benchmark::State& state) {
+    const KernelType kernel = kernelOf(state.range(0));
+    const auto scheme = static_cast<TransferScheme>(state.range(1));
+    omp_set_num_threads(int(state.range(2)));
+    ParticleSet p = benchParticles(scheme == TransferScheme::apic);
+    const VectorField vNew = randomField(1), vOld = randomField(2);
+    for (auto _ : state) {
+        facesToParticles(p, kernel, scheme, 0.97, vNew, vOld);
+        benchmark::DoNotOptimize(p.v[0].data());
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(p.size()));
+    state.SetLabel(std::string(toString(kernel)) + " " + std::string(toString(scheme)) +
+                   " on faces, " + std::to_string(state.range(2)) + " threads");
+}
+
 // Re-sorting after one advection step of |v| dt = 0.2 dx: most particles keep their cell.
 void sortByCellThroughput(benchmark::State& state) {
     omp_set_num_threads(int(state.range(0)));
@@ -120,6 +153,17 @@ BENCHMARK(particleToGridThroughput)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(gridToParticleThroughput)
+    ->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3}, {1, 2}})
+    ->ArgNames({"kernel", "scheme", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK(particleToFacesThroughput)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}, {1, 2}})
+    ->ArgNames({"kernel", "affine", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(facesToParticlesThroughput)
     ->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3}, {1, 2}})
     ->ArgNames({"kernel", "scheme", "threads"})
     ->Unit(benchmark::kMillisecond)

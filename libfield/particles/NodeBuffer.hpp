@@ -17,13 +17,15 @@
 
 namespace fieldkit {
 
-// 4 and 8 doubles as one vector (the GCC and Clang vector extension): arithmetic is lane-wise,
-// a scalar operand is broadcast, v[l] reads lane l.
+// 2, 4 and 8 doubles as one vector (the GCC and Clang vector extension): arithmetic is
+// lane-wise, a scalar operand is broadcast, v[l] reads lane l.
+using Simd2 = double __attribute__((vector_size(2 * sizeof(double))));
 using Simd4 = double __attribute__((vector_size(4 * sizeof(double))));
 using Simd8 = double __attribute__((vector_size(8 * sizeof(double))));
 
 template <int Lanes>
-using NodeValues = std::conditional_t<Lanes == 4, Simd4, Simd8>;
+using NodeValues =
+    std::conditional_t<Lanes == 2, Simd2, std::conditional_t<Lanes == 4, Simd4, Simd8>>;
 
 // One value per grid node, allocated without initialisation so that the parallel loop filling
 // it is the only pass over it (and spreads the first-touch page faults over the threads), on
@@ -50,6 +52,7 @@ private:
     std::size_t size_;
 };
 
+using NodeBuffer2 = NodeBuffer<Simd2>;
 using NodeBuffer4 = NodeBuffer<Simd4>;
 using NodeBuffer8 = NodeBuffer<Simd8>;
 
@@ -59,6 +62,11 @@ struct NodeNumbering {
     int zFirst = 0;
     explicit NodeNumbering(const Grid& g, int firstPlane = 0)
         : nx(g.cells(0)), nxy(std::int64_t(g.cells(0)) * g.cells(1)), zFirst(firstPlane) {}
+    // The nodes of a box starting at x = y = 0 (a face lattice's may be one node longer than
+    // the grid along a wall axis: particles/FaceTransfer.hpp).
+    explicit NodeNumbering(const Box& nodes)
+        : nx(nodes.size(0)), nxy(std::int64_t(nodes.size(0)) * nodes.size(1)), zFirst(nodes.lo[2]) {
+    }
     std::int64_t operator()(int i, int j, int k) const {
         return (k - zFirst) * nxy + std::int64_t(j) * nx + i;
     }
@@ -67,9 +75,10 @@ struct NodeNumbering {
 // A buffer over `nodes` (the whole grid, or a window of whole z planes) with node (i, j, k)
 // zeroed, then set by set(i, j, k, values).
 template <int Lanes, class F>
-NodeBuffer<NodeValues<Lanes>> makeNodeBuffer(const Grid& grid, const Box& nodes, F&& set) {
+NodeBuffer<NodeValues<Lanes>> makeNodeBuffer([[maybe_unused]] const Grid& grid, const Box& nodes,
+                                             F&& set) {
     NodeBuffer<NodeValues<Lanes>> buffer(std::size_t(nodes.count()));
-    const NodeNumbering number(grid, nodes.lo[2]);
+    const NodeNumbering number(nodes);
     parallelFor(nodes, [&](int i, int j, int k) {
         NodeValues<Lanes>& n = buffer[std::size_t(number(i, j, k))];
         n = NodeValues<Lanes>{};

@@ -9,7 +9,7 @@
 #include "core/Loop.hpp"
 #include "particles/FieldChecks.hpp"
 #include "particles/NodeBuffer.hpp"
-#include "particles/SlabPlan.hpp"
+#include "particles/Scatter.hpp"
 #include "particles/Stencil.hpp"
 
 namespace fieldkit {
@@ -18,58 +18,16 @@ namespace {
 
 using Node4 = NodeValues<4>;
 
-// Adds the particles of one slab to the interleaved node buffer: valueOf(i) is particle i's
-// 4 lanes, (m, mv) for the momentum. Node (a, b, c) receives wz wy wx m (v + C (x_i - x_p))
-// with C (x_i - x_p) = Σ_e C[:, e] offset_e, so the z and y parts are formed once per plane
-// and row and the x part once per particle: the innermost loop is two 4-wide multiply-adds per
-// footprint node.
-template <class K, bool Affine, bool Window, class Value>
-void scatterParticles(const ParticleSet& p, const SlabPlan& plan, int slab, const StencilGrid& g,
-                      const NodeNumbering& number, Node4* acc, const Value& valueOf) {
-    constexpr int W = K::width;
-    const double* x0 = p.x[0].data();
-    const double* x1 = p.x[1].data();
-    const double* x2 = p.x[2].data();
-    for (std::size_t q = plan.begin[std::size_t(slab)]; q < plan.begin[std::size_t(slab) + 1];
-         ++q) {
-        const std::size_t i = plan.particle(q);
-        Stencil<W> st;
-        computeStencil<K, false, Window>(g, {x0[i], x1[i], x2[i]}, st);
-        const Node4 mv = valueOf(i);
-        const double m = mv[0];
-        Node4 mc[3] = {}; // column e of m C_p, lane 0 (mass) zero
-        if constexpr (Affine)
-            for (int e = 0; e < 3; ++e)
-                mc[e] = Node4{0.0, p.C[std::size_t(e)][i], p.C[std::size_t(3 + e)][i],
-                              p.C[std::size_t(6 + e)][i]} *
-                        m;
-        Node4 xPart[W]; // wx (m C[:, 0] offset_x), or wx m v without the affine term
-        for (int a = 0; a < W; ++a)
-            xPart[a] = Affine ? (st.w[0][a] * st.offset[0][a]) * mc[0] : st.w[0][a] * mv;
-        for (int c = 0; c < W; ++c) {
-            const std::int64_t oz = st.node[2][c] * number.nxy;
-            const Node4 qz = mv + mc[2] * st.offset[2][c];
-            for (int b = 0; b < W; ++b) {
-                Node4* row = acc + oz + st.node[1][b] * number.nx;
-                const double wyz = st.w[2][c] * st.w[1][b];
-                const Node4 qyz = qz + mc[1] * st.offset[1][b];
-                for (int a = 0; a < W; ++a)
-                    row[st.node[0][a]] += wyz * (Affine ? st.w[0][a] * qyz + xPart[a] : xPart[a]);
-            }
-        }
+// Column e of m C_p in lanes 1-3 of a node value (lane 0, the mass, zero).
+struct CellAffine {
+    const ParticleSet& p;
+    void operator()(std::size_t i, double m, Node4 (&mc)[3]) const {
+        for (int e = 0; e < 3; ++e)
+            mc[e] = Node4{0.0, p.C[std::size_t(e)][i], p.C[std::size_t(3 + e)][i],
+                          p.C[std::size_t(6 + e)][i]} *
+                    m;
     }
-}
-
-template <class K, bool Affine, bool Window, class Value>
-void scatterAll(const ParticleSet& p, const StencilGrid& g, const NodeNumbering& number, Node4* acc,
-                const Value& valueOf) {
-    const SlabPlan plan = planSlabs(p, g);
-    for (int colour = 0; colour < 2; ++colour) {
-#pragma omp parallel for schedule(dynamic, 1)
-        for (int s = colour; s < plan.slabs; s += 2)
-            scatterParticles<K, Affine, Window>(p, plan, s, g, number, acc, valueOf);
-    }
-}
+};
 
 // m_i and (mv)_i of every node held (the grid, or a slab window), interleaved.
 NodeBuffer4 accumulate(const ParticleSet& p, KernelType kernel, bool withAffine, const Grid& grid,
@@ -86,17 +44,18 @@ NodeBuffer4 accumulate(const ParticleSet& p, KernelType kernel, bool withAffine,
         const double m = mass[i];
         return Node4{m, m * v0[i], m * v1[i], m * v2[i]};
     };
+    const CellAffine affine{p};
     withBSpline(kernel, [&](auto k) {
         using K = decltype(k);
         if (held.window) {
             if (withAffine)
-                scatterAll<K, true, true>(p, g, number, acc.data(), momentum);
+                scatterAll<K, true, true>(p, g, number, acc.data(), momentum, affine);
             else
-                scatterAll<K, false, true>(p, g, number, acc.data(), momentum);
+                scatterAll<K, false, true>(p, g, number, acc.data(), momentum, affine);
         } else if (withAffine) {
-            scatterAll<K, true, false>(p, g, number, acc.data(), momentum);
+            scatterAll<K, true, false>(p, g, number, acc.data(), momentum, affine);
         } else {
-            scatterAll<K, false, false>(p, g, number, acc.data(), momentum);
+            scatterAll<K, false, false>(p, g, number, acc.data(), momentum, affine);
         }
     });
     requireInsideWindow(outside, "particleToGrid");
@@ -163,10 +122,11 @@ bool spreadToGrid(const ParticleSet& p, const std::array<std::vector<double>, 3>
     NodeBuffer4 acc = makeNodeBuffer<4>(grid, held.nodes, [](int, int, int, Node4&) {});
     const double *a0 = values[0].data(), *a1 = values[1].data(), *a2 = values[2].data();
     const auto value = [=](std::size_t i) { return Node4{0.0, a0[i], a1[i], a2[i]} * scale; };
+    const CellAffine none{p}; // not called: no affine part
     if (held.window)
-        scatterAll<K, false, true>(p, g, number, acc.data(), value);
+        scatterAll<K, false, true>(p, g, number, acc.data(), value, none);
     else
-        scatterAll<K, false, false>(p, g, number, acc.data(), value);
+        scatterAll<K, false, false>(p, g, number, acc.data(), value, none);
     if (out.ghosts() > 0) out.fill(0.0);
     const auto u = out.view();
     parallelFor(held.nodes, [&](int i, int j, int k) {

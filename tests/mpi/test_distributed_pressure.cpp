@@ -14,6 +14,7 @@
 #include "core/Field.hpp"
 #include "core/Loop.hpp"
 #include "parallel/SlabDecomposition.hpp"
+#include "pressure/FaceProjection.hpp"
 #include "pressure/MultigridPoisson.hpp"
 #include "pressure/TransformPoisson.hpp"
 
@@ -102,4 +103,59 @@ TEST(DistributedPressure, MultigridAgreesWithTheSerialSolveWithinItsTolerance) {
     expectSlabsEqualSerial(faces(W, W, W), true, true, 2e-8);
     expectSlabsEqualSerial(faces(P, W, P), true, true, 2e-8);
     expectSlabsEqualSerial(faces(W, W, O), false, true, 2e-8);
+}
+
+namespace {
+
+// The staggered projection (pressure/FaceProjection.hpp) of a rough face field on the slabs of
+// `comm`; the projected u and the largest |D u| after it.
+VectorField projectOn(const Grid& global, const parallel::Communicator& comm, bool obstacle,
+                      bool multigrid, double* divergence) {
+    const parallel::SlabDecomposition slabs(global, comm);
+    const Grid& g = slabs.localGrid();
+    const PressureDomain domain(slabs, comm, kindsOn(g, obstacle));
+    std::unique_ptr<PoissonSolver> solver;
+    if (multigrid)
+        solver = std::make_unique<MultigridPoisson>(domain, SolverControls{1e-10, 200});
+    else
+        solver = std::make_unique<TransformPoisson>(domain);
+    VectorField u(g, 3, 0, "U");
+    ScalarField p(g, 1, 0, "p");
+    loopSerial(u.interior(), [&](int i, int j, int k) {
+        for (int c = 0; c < 3; ++c) u(i, j, k, c) = rough(i + 5 * c, j, k);
+    });
+    const FaceProjection projection(domain, *solver);
+    projection.project(u, p, 1.0, 0.1);
+    *divergence = projection.maxDivergence(u);
+    return u;
+}
+
+void expectProjectionsEqual(const std::array<FaceCondition, 6>& f, bool obstacle, bool multigrid,
+                            double bound) {
+    const Grid global({16, 12, 12}, Vec3::Zero(), Vec3(1.0, 0.9, 0.8), f);
+    double slabDiv = 0, serialDiv = 0;
+    const VectorField slab = projectOn(global, world(), obstacle, multigrid, &slabDiv);
+    const VectorField serial =
+        projectOn(global, parallel::Communicator::serial(), obstacle, multigrid, &serialDiv);
+    double worst = 0, peak = 0;
+    loopSerial(slab.interior(), [&](int i, int j, int k) {
+        for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(slab(i, j, k, c) - serial(i, j, k, c)));
+    });
+    for (std::int64_t n = 0; n < serial.size(); ++n)
+        peak = std::max(peak, std::abs(serial.data()[n]));
+    EXPECT_LE(world().max(worst), bound * peak) << "on " << world().size() << " rank(s)";
+    if (!multigrid) {
+        EXPECT_LE(slabDiv, 1e-11 * peak / global.spacing(0));
+    }
+}
+
+} // namespace
+
+// The face velocities differ from serial as p does (a gradient of p's round-off, κ ε relative:
+// 1e-12 with the transforms, 2 κ τ with multigrid).
+TEST(DistributedFaceProjection, EqualsTheSerialProjection) {
+    expectProjectionsEqual(faces(P, P, P), false, false, 1e-12);
+    expectProjectionsEqual(faces(W, W, W), false, false, 1e-12);
+    expectProjectionsEqual(faces(P, W, W), true, true, 2e-8);
 }

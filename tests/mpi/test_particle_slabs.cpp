@@ -20,6 +20,7 @@
 #include "diagnostics/Diagnostics.hpp"
 #include "parallel/Halo.hpp"
 #include "parallel/SlabDecomposition.hpp"
+#include "particles/FaceTransfer.hpp"
 #include "particles/Interpolation.hpp"
 #include "particles/Seeding.hpp"
 #include "particles/Transfer.hpp"
@@ -164,6 +165,67 @@ TEST(SlabTransfers, GridToParticleFromFilledGhostsIsBitIdenticalToSerial) {
     interpolate(sNew, KernelType::cubic, ownStart.x, b);
     bool same = true;
     for (std::size_t q = 0; q < ownStart.size(); ++q)
+        for (int c = 0; c < 3; ++c) same = same && b[c][q] == a[c][index[q]];
+    EXPECT_TRUE(comm.allTrue(same));
+}
+
+// The staggered grid's transfers (particles/FaceTransfer.hpp) on slabs: the same folding and
+// filling as the cell fields, per component on its face lattice, with the same tolerances.
+TEST(SlabFaceTransfers, FoldedFacesEqualSerialToRoundOffAndGathersAreBitIdentical) {
+    const auto& comm = world();
+    const Grid g = testGrid();
+    const parallel::SlabDecomposition slabs(g, comm);
+    const ParticleSet all = randomParticles(g, 3000, 17);
+    std::vector<std::size_t> index;
+    const ParticleSet own = ownParticles(all, slabs, index);
+    for (KernelType kernel : {KernelType::linear, KernelType::quadratic, KernelType::cubic}) {
+        VectorField m(g, 3), mu(g, 3);
+        particleToFacesMomentum(all, kernel, true, m, mu);
+        VectorField ms(slabs.localGrid(), 3, ghosts), mus(slabs.localGrid(), 3, ghosts);
+        particleToFacesMomentum(own, kernel, true, ms, mus);
+        parallel::addGhostsToOwners(ms, slabs, comm);
+        parallel::addGhostsToOwners(mus, slabs, comm);
+        double scale = 0;
+        for (std::int64_t n = 0; n < m.size(); ++n) scale = std::max(scale, m.data()[n]);
+        scale *= 7.0 * std::sqrt(3.0);
+        double worst = 0;
+        const Box in = ms.interior();
+        for (int c = 0; c < 3; ++c)
+            for (int k = in.lo[2]; k <= in.hi[2]; ++k)
+                for (int j = in.lo[1]; j <= in.hi[1]; ++j)
+                    for (int i = in.lo[0]; i <= in.hi[0]; ++i) {
+                        worst = std::max(worst, std::abs(m(i, j, k, c) - ms(i, j, k, c)));
+                        worst = std::max(worst, std::abs(mu(i, j, k, c) - mus(i, j, k, c)));
+                    }
+        EXPECT_LE(comm.max(worst), 64 * eps * scale) << toString(kernel);
+    }
+    VectorField uNew(g, 3), uOld(g, 3), sNew(slabs.localGrid(), 3, ghosts),
+        sOld(slabs.localGrid(), 3, ghosts);
+    fillVelocity(uNew);
+    fillVelocity(uOld);
+    fillVelocity(sNew);
+    fillVelocity(sOld);
+    for (std::int64_t n = 0; n < uOld.size(); ++n) uOld.data()[n] *= 0.7;
+    for (std::int64_t n = 0; n < sOld.size(); ++n) sOld.data()[n] *= 0.7;
+    parallel::fillGhosts(sNew, slabs, comm);
+    parallel::fillGhosts(sOld, slabs, comm);
+    for (KernelType kernel : {KernelType::linear, KernelType::quadratic, KernelType::cubic})
+        for (TransferScheme scheme : {TransferScheme::pic, TransferScheme::flip,
+                                      TransferScheme::blend, TransferScheme::apic}) {
+            ParticleSet serial = all, mine = own;
+            facesToParticles(serial, kernel, scheme, 0.9, uNew, uOld);
+            facesToParticles(mine, kernel, scheme, 0.9, sNew, sOld);
+            bool same = true;
+            for (std::size_t q = 0; q < mine.size(); ++q)
+                same = same && mine.velocity(q) == serial.velocity(index[q]) &&
+                       mine.affine(q) == serial.affine(index[q]);
+            EXPECT_TRUE(comm.allTrue(same)) << toString(kernel) << " " << toString(scheme);
+        }
+    std::array<std::vector<double>, 3> a, b;
+    interpolateFaces(uNew, KernelType::quadratic, all.x, a);
+    interpolateFaces(sNew, KernelType::quadratic, own.x, b);
+    bool same = true;
+    for (std::size_t q = 0; q < own.size(); ++q)
         for (int c = 0; c < 3; ++c) same = same && b[c][q] == a[c][index[q]];
     EXPECT_TRUE(comm.allTrue(same));
 }

@@ -1,0 +1,281 @@
+// Particle-grid transfers on the staggered grid (particles/FaceTransfer.hpp): each component in
+// its own pass over the particles, on its face lattice, with the cell transfers' scatter
+// (particles/Scatter.hpp) and gathers (particles/Gather.hpp) on 2-lane nodes.
+#include "particles/FaceTransfer.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "core/Loop.hpp"
+#include "particles/FieldChecks.hpp"
+#include "particles/Gather.hpp"
+#include "particles/NodeBuffer.hpp"
+#include "particles/Scatter.hpp"
+#include "particles/Stencil.hpp"
+
+namespace fieldkit {
+
+namespace {
+
+using Node2 = NodeValues<2>;
+
+// Component a's lattice: the cells' stencil grid shifted by −dx_a/2 along a, and the nodes it
+// holds (the cells', one more along a wall axis a: its upper wall face).
+struct FaceLattice {
+    StencilGrid grid;
+    Box nodes;
+    NodeNumbering number;
+    int stored; // nodes along a that the field stores (the upper wall face is not)
+};
+
+FaceLattice faceLattice(const TransferNodes& held, const Grid& cells, int a,
+                        std::atomic<bool>& outside) {
+    StencilGrid g = held.stencilGrid(cells, outside);
+    StencilAxis& ax = g.axis[a];
+    ax.origin -= 0.5 * ax.spacing;
+    Box nodes = held.nodes;
+    const bool wallAxis = !ax.periodic && !ax.window;
+    if (wallAxis) {
+        ax.n += 1;
+        ax.sMax = std::nextafter(double(ax.n), 0.0);
+        nodes.hi[a] += 1;
+    }
+    return {g, nodes, NodeNumbering(nodes), wallAxis ? cells.cells(a) : ax.heldNodes()};
+}
+
+bool storedNode(const FaceLattice& f, int a, const Index3& at) {
+    return f.stored >= f.nodes.size(a) || at[a] < f.stored;
+}
+
+// Column e of m c_{p,a} in lane 1 of a node value (lane 0, the mass, zero).
+struct FaceAffine {
+    const ParticleSet& p;
+    int a;
+    void operator()(std::size_t i, double m, Node2 (&mc)[3]) const {
+        for (int e = 0; e < 3; ++e) mc[e] = Node2{0.0, m * p.C[std::size_t(3 * a + e)][i]};
+    }
+};
+
+void accumulateComponent(const ParticleSet& p, KernelType kernel, bool withAffine,
+                         const FaceLattice& f, int a, NodeBuffer2& acc) {
+    const double* v = p.v[std::size_t(a)].data();
+    const double* mass = p.mass.data();
+    const auto momentum = [=](std::size_t i) { return Node2{mass[i], mass[i] * v[i]}; };
+    const FaceAffine affine{p, a};
+    const bool window = f.grid.axis[2].window;
+    withBSpline(kernel, [&](auto k) {
+        using K = decltype(k);
+        if (window) {
+            if (withAffine)
+                scatterAll<K, true, true>(p, f.grid, f.number, acc.data(), momentum, affine);
+            else
+                scatterAll<K, false, true>(p, f.grid, f.number, acc.data(), momentum, affine);
+        } else if (withAffine) {
+            scatterAll<K, true, false>(p, f.grid, f.number, acc.data(), momentum, affine);
+        } else {
+            scatterAll<K, false, false>(p, f.grid, f.number, acc.data(), momentum, affine);
+        }
+    });
+}
+
+void transferToFaces(const ParticleSet& p, KernelType kernel, bool withAffine, bool asVelocity,
+                     VectorField& faceMass, VectorField& faceVector) {
+    if (withAffine && !p.hasAffine())
+        throw std::invalid_argument("particleToFaces: withAffine needs particles carrying C_p");
+    const TransferNodes held = transferNodes(faceVector, 3, "particleToFaces: momentum");
+    if (!(transferNodes(faceMass, 3, "particleToFaces: mass") == held))
+        throw std::invalid_argument("particleToFaces: mass and momentum fields hold different "
+                                    "faces");
+    if (faceMass.ghosts() > 0) faceMass.fill(0.0);
+    if (faceVector.ghosts() > 0) faceVector.fill(0.0);
+    const Grid& cells = faceVector.grid();
+    std::atomic<bool> outside{false};
+    auto m = faceMass.view();
+    auto u = faceVector.view();
+    for (int a = 0; a < 3; ++a) {
+        const FaceLattice f = faceLattice(held, cells, a, outside);
+        NodeBuffer2 acc = makeNodeBuffer<2>(cells, f.nodes, [](int, int, int, Node2&) {});
+        accumulateComponent(p, kernel, withAffine, f, a, acc);
+        parallelFor(held.nodes, [&](int i, int j, int k) {
+            const Node2& n = acc[std::size_t(f.number(i, j, k))];
+            m(i, j, k, a) = n[0];
+            u(i, j, k, a) = !asVelocity ? n[1] : n[0] > 0.0 ? n[1] / n[0] : 0.0;
+        });
+    }
+    requireInsideWindow(outside, "particleToFaces");
+}
+
+// Lanes: pic and apic (uNew, 0), flip (uNew − uOld, 0), blend (uNew, uNew − uOld).
+template <class K, TransferScheme S, bool Window>
+void gatherComponent(ParticleSet& p, const FaceLattice& f, int a, const Node2* nodes,
+                     double flipRatio) {
+    constexpr int W = K::width;
+    constexpr bool apic = S == TransferScheme::apic;
+    constexpr bool gradient = apic && std::is_same_v<K, LinearBSpline>;
+    const double inertia = std::is_same_v<K, QuadraticBSpline> ? 0.25 : 1.0 / 3.0;
+    double dinv[3];
+    for (int e = 0; e < 3; ++e)
+        dinv[e] = 1.0 / (inertia * f.grid.axis[e].spacing * f.grid.axis[e].spacing);
+    const bool clearAffine = !apic && p.hasAffine();
+    const std::size_t np = p.size();
+    const double* x0 = p.x[0].data();
+    const double* x1 = p.x[1].data();
+    const double* x2 = p.x[2].data();
+    double* v = p.v[std::size_t(a)].data();
+    double* C[3] = {};
+    if (p.hasAffine())
+        for (int e = 0; e < 3; ++e) C[e] = p.C[std::size_t(3 * a + e)].data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < np; ++i) {
+        Stencil<W> st;
+        computeStencil<K, gradient, Window>(f.grid, {x0[i], x1[i], x2[i]}, st);
+        Node2 sum;
+        Node2 b[3];
+        if constexpr (apic) {
+            double m[3][W];
+            for (int d = 0; d < 3; ++d)
+                for (int n = 0; n < W; ++n)
+                    m[d][n] = gradient ? st.dw[d][n] : st.w[d][n] * st.offset[d][n];
+            gatherSumAndMoments(nodes, f.number, st, m, sum, b);
+        } else {
+            gatherSum(nodes, f.number, st, sum);
+        }
+        if constexpr (S == TransferScheme::flip)
+            v[i] += sum[0];
+        else if constexpr (S == TransferScheme::blend)
+            v[i] = flipRatio * (v[i] + sum[1]) + (1.0 - flipRatio) * sum[0];
+        else
+            v[i] = sum[0];
+        if constexpr (apic) {
+            for (int e = 0; e < 3; ++e) C[e][i] = gradient ? b[e][0] : b[e][0] * dinv[e];
+        } else if (clearAffine) {
+            for (int e = 0; e < 3; ++e) C[e][i] = 0.0;
+        }
+    }
+}
+
+template <TransferScheme S>
+void gatherScheme(ParticleSet& p, KernelType kernel, const FaceLattice& f, int a,
+                  const Node2* nodes, double flipRatio) {
+    withBSpline(kernel, [&](auto k) {
+        if (f.grid.axis[2].window)
+            gatherComponent<decltype(k), S, true>(p, f, a, nodes, flipRatio);
+        else
+            gatherComponent<decltype(k), S, false>(p, f, a, nodes, flipRatio);
+    });
+}
+
+// Component a's nodes from the field, zero on the unstored upper wall face.
+template <class F>
+NodeBuffer2 faceNodes(const Grid& cells, const FaceLattice& f, int a, F&& value) {
+    return makeNodeBuffer<2>(cells, f.nodes, [&](int i, int j, int k, Node2& n) {
+        if (storedNode(f, a, {i, j, k})) n = value(i, j, k);
+    });
+}
+
+} // namespace
+
+Vec3 facePosition(const Grid& g, int axis, int i, int j, int k) {
+    Vec3 x = g.cellCentre(i, j, k);
+    x[axis] -= 0.5 * g.spacing(axis);
+    return x;
+}
+
+void particleToFacesMomentum(const ParticleSet& p, KernelType kernel, bool withAffine,
+                             VectorField& faceMass, VectorField& faceMomentum) {
+    transferToFaces(p, kernel, withAffine, false, faceMass, faceMomentum);
+}
+
+void particleToFaces(const ParticleSet& p, KernelType kernel, bool withAffine,
+                     VectorField& faceMass, VectorField& faceVelocity) {
+    if (transferNodes(faceVelocity, 3, "particleToFaces: velocity").window)
+        throw std::invalid_argument("particleToFaces on a slab: use particleToFacesMomentum, "
+                                    "parallel::addGhostsToOwners, then velocityFromMomentum");
+    transferToFaces(p, kernel, withAffine, true, faceMass, faceVelocity);
+}
+
+void facesToParticles(ParticleSet& p, KernelType kernel, TransferScheme scheme, double flipRatio,
+                      const VectorField& uNew, const VectorField& uOld) {
+    const Grid& cells = uNew.grid();
+    const TransferNodes held = transferNodes(uNew, 3, "facesToParticles: uNew");
+    if (scheme == TransferScheme::flip || scheme == TransferScheme::blend)
+        if (!(transferNodes(uOld, 3, "facesToParticles: uOld") == held))
+            throw std::invalid_argument("facesToParticles: uNew and uOld hold different faces");
+    if (scheme == TransferScheme::blend && !(flipRatio >= 0.0 && flipRatio <= 1.0))
+        throw std::invalid_argument("facesToParticles: flipRatio must lie in [0, 1], got " +
+                                    std::to_string(flipRatio));
+    if (scheme == TransferScheme::apic && !p.hasAffine())
+        throw std::invalid_argument("facesToParticles: apic needs particles carrying C_p");
+    std::atomic<bool> outside{false};
+    const auto un = uNew.view();
+    const auto uo = uOld.view();
+    for (int a = 0; a < 3; ++a) {
+        const FaceLattice f = faceLattice(held, cells, a, outside);
+        switch (scheme) {
+        case TransferScheme::pic:
+        case TransferScheme::apic: {
+            const auto nodes = faceNodes(cells, f, a, [&](int i, int j, int k) {
+                return Node2{un(i, j, k, a), 0.0};
+            });
+            if (scheme == TransferScheme::pic)
+                gatherScheme<TransferScheme::pic>(p, kernel, f, a, nodes.data(), flipRatio);
+            else
+                gatherScheme<TransferScheme::apic>(p, kernel, f, a, nodes.data(), flipRatio);
+            break;
+        }
+        case TransferScheme::flip: {
+            const auto nodes = faceNodes(cells, f, a, [&](int i, int j, int k) {
+                return Node2{un(i, j, k, a) - uo(i, j, k, a), 0.0};
+            });
+            gatherScheme<TransferScheme::flip>(p, kernel, f, a, nodes.data(), flipRatio);
+            break;
+        }
+        case TransferScheme::blend: {
+            const auto nodes = faceNodes(cells, f, a, [&](int i, int j, int k) {
+                return Node2{un(i, j, k, a), un(i, j, k, a) - uo(i, j, k, a)};
+            });
+            gatherScheme<TransferScheme::blend>(p, kernel, f, a, nodes.data(), flipRatio);
+            break;
+        }
+        }
+    }
+    requireInsideWindow(outside, "facesToParticles");
+}
+
+void interpolateFaces(const VectorField& u, KernelType kernel,
+                      const std::array<std::vector<double>, 3>& x,
+                      std::array<std::vector<double>, 3>& values) {
+    const Grid& cells = u.grid();
+    const TransferNodes held = transferNodes(u, 3, "interpolateFaces: u");
+    std::atomic<bool> outside{false};
+    const std::size_t n = x[0].size();
+    for (auto& c : values) c.resize(n);
+    const auto view = u.view();
+    for (int a = 0; a < 3; ++a) {
+        const FaceLattice f = faceLattice(held, cells, a, outside);
+        const auto nodes = faceNodes(cells, f, a, [&](int i, int j, int k) {
+            return Node2{view(i, j, k, a), 0.0};
+        });
+        double* out = values[std::size_t(a)].data();
+        withBSpline(kernel, [&](auto k) {
+            using K = decltype(k);
+#pragma omp parallel for schedule(static)
+            for (std::size_t q = 0; q < n; ++q) {
+                Stencil<K::width> st;
+                if (held.window)
+                    computeStencil<K, false, true>(f.grid, {x[0][q], x[1][q], x[2][q]}, st);
+                else
+                    computeStencil<K, false, false>(f.grid, {x[0][q], x[1][q], x[2][q]}, st);
+                Node2 sum;
+                gatherSum(nodes.data(), f.number, st, sum);
+                out[q] = sum[0];
+            }
+        });
+    }
+    requireInsideWindow(outside, "interpolateFaces");
+}
+
+} // namespace fieldkit
