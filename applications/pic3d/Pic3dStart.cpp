@@ -69,6 +69,7 @@ SolverApplication describePic3d() {
         return pic3dStartState(spec, c.grid(), c.physics().rho, readParticleSeeding(c), spectral);
     };
     a.startStateReadsDictionary = true;
+    a.staggeredVelocity = true;
     a.affineKernel = [](const Case& c) {
         return *kernelTypeFromName(c.read(pic3dDictSchema(), true).get<std::string>("kernel"));
     };

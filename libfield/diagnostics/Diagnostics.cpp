@@ -44,7 +44,7 @@ std::vector<double> diagnosticsValues(const Diagnostics& d) {
     return v;
 }
 
-std::string diagnosticsDefinitions(const Grid& grid) {
+std::string diagnosticsDefinitions(const Grid& grid, const char* divergence) {
     const Vec3 c = grid.centre();
     std::ostringstream s;
     s.precision(17);
@@ -54,7 +54,8 @@ std::string diagnosticsDefinitions(const Grid& grid) {
       << c[0] << " " << c[1] << " " << c[2]
       << "); kineticEnergy = 1/2 sum m|v|^2 / sum m; enstrophy = 1/2 <|omega|^2>; helicity = "
          "<u.omega>;"
-         " dissipation = 2 nu enstrophy; maxDivergence = max |div U| (central differences)";
+         " dissipation = 2 nu enstrophy; maxDivergence = max |div U| ("
+      << divergence << ")";
     return s.str();
 }
 
@@ -207,7 +208,8 @@ Vec3 particleAngularMomentum(const ParticleSet& p, const Grid& g, const InertiaO
         Vec3 l = g.minimumImage(x, c).cross(p.velocity(n));
         if (affine) {
             // ℓ_p = ε : B_pᵀ with B_p = C_p D_p (METHODS §6)
-            const Mat3 B = p.affine(n) * inertia(x);
+            Mat3 B;
+            for (int a = 0; a < 3; ++a) B.row(a) = p.affine(n).row(a) * inertia(x, a);
             l += Vec3(B(2, 1) - B(1, 2), B(0, 2) - B(2, 0), B(1, 0) - B(0, 1));
         }
         return p.mass[n] * l;
@@ -247,7 +249,7 @@ Diagnostics computeDiagnostics(const DiagnosticsInput& in) {
         d.helicity = helicityOf(U, omega);
     }
     d.dissipation = 2 * in.nu * d.enstrophy;
-    d.maxDivergence = maxCentralDivergence(U);
+    d.maxDivergence = in.maxDivergence ? *in.maxDivergence : maxCentralDivergence(U);
     return d;
 }
 
@@ -308,7 +310,7 @@ Diagnostics particleDiagnosticsOnSlabs(const DiagnosticsInput& in,
     d.helicity = sums[9];
     d.dissipation = 2 * in.nu * d.enstrophy;
     if (in.omega) d.maxDivergenceOmega = comm.max(maxCentralDivergence(omega));
-    d.maxDivergence = comm.max(maxCentralDivergence(U));
+    d.maxDivergence = in.maxDivergence ? *in.maxDivergence : comm.max(maxCentralDivergence(U));
     return d;
 }
 

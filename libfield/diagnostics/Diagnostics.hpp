@@ -36,10 +36,17 @@ struct Diagnostics {
 std::vector<std::string> diagnosticsColumns(bool withOmega);
 std::vector<double> diagnosticsValues(const Diagnostics& d);
 // The comment line stating the definitions, for the head of every diagnostics CSV.
-std::string diagnosticsDefinitions(const Grid& grid);
+// `divergence` names the operator behind maxDivergence.
+inline constexpr const char* centralDivergence = "central differences";
+inline constexpr const char* staggeredDivergence = "the two-point divergence of the staggered "
+                                                   "faces Uf";
+std::string diagnosticsDefinitions(const Grid& grid, const char* divergence = centralDivergence);
 
-// D_p of a particle at x (METHODS §1), for the affine part of APIC's angular momentum.
-using InertiaOf = std::function<Mat3(const Vec3& x)>;
+// D_p of a particle at x for row `component` of its C_p (METHODS §1), for the affine part of
+// APIC's angular momentum: B_p's row a is C_p's row a times it. On a cell-centred grid every
+// row has the same D_p; on the staggered grid row a's is that of component a's face lattice
+// (they differ for the linear kernel only).
+using InertiaOf = std::function<Mat3(const Vec3& x, int component)>;
 
 struct DiagnosticsInput {
     const Grid* grid = nullptr;
@@ -52,6 +59,10 @@ struct DiagnosticsInput {
     InertiaOf inertia;                      // with particles that carry C (APIC)
     // The curl on a periodic grid when omega is not given (serially made here when null).
     Spectral* spectral = nullptr;
+    // The solver's own discrete divergence of its velocity (pic3d: the two-point D of its
+    // staggered faces, already combined over ranks), reported as maxDivergence in place of the
+    // central differences of U.
+    std::optional<double> maxDivergence;
 };
 
 Diagnostics computeDiagnostics(const DiagnosticsInput& in);

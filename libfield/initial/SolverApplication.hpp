@@ -33,6 +33,10 @@ struct SolverApplication {
     // omega dataset is a function object's derived field, which fieldDiagnostics does not read
     // (its columns come from U whatever a time holds).
     bool vorticityIsState = false;
+    // Whether its velocity lives on the staggered faces (pic3d: fields.h5's Uf, with U their
+    // cell means): fieldDiagnostics then reports Uf's two-point divergence and takes APIC's
+    // D_p per row on the face lattices, as the solver does.
+    bool staggeredVelocity = false;
 };
 
 } // namespace fieldkit

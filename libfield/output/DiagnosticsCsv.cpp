@@ -5,12 +5,12 @@
 namespace fieldkit {
 
 DiagnosticsCsv::DiagnosticsCsv(const std::filesystem::path& file, const Grid& grid, bool withOmega,
-                               std::vector<std::string> extraColumns) {
+                               std::vector<std::string> extraColumns, const char* divergence) {
     std::vector<std::string> columns{"time"};
     for (auto& c : diagnosticsColumns(withOmega)) columns.push_back(c);
     for (auto& c : extraColumns) columns.push_back(c);
-    csv_ = std::make_unique<io::CsvWriter>(file, columns,
-                                           std::vector<std::string>{diagnosticsDefinitions(grid)});
+    csv_ = std::make_unique<io::CsvWriter>(
+        file, columns, std::vector<std::string>{diagnosticsDefinitions(grid, divergence)});
 }
 
 DiagnosticsCsv::~DiagnosticsCsv() = default;

@@ -15,8 +15,10 @@ class CsvWriter;
 
 class DiagnosticsCsv {
 public:
+    // divergence: the operator behind maxDivergence (diagnostics/Diagnostics.hpp).
     DiagnosticsCsv(const std::filesystem::path& file, const Grid& grid, bool withOmega,
-                   std::vector<std::string> extraColumns = {});
+                   std::vector<std::string> extraColumns = {},
+                   const char* divergence = centralDivergence);
     ~DiagnosticsCsv();
     void write(double time, const Diagnostics& d, const std::vector<double>& extra = {});
     void flush();

@@ -23,31 +23,79 @@ namespace {
 using Node2 = NodeValues<2>;
 
 // Component a's lattice: the cells' stencil grid shifted by −dx_a/2 along a, and the nodes it
-// holds (the cells', one more along a wall axis a: its upper wall face).
+// holds: the cells', one more along a wall axis a (its upper wall face). A gather's lattice
+// (withMirrors) also holds wallMirrors nodes beyond each wall of every wall axis, so that no
+// footprint entry near a wall is dropped; its node index is then the field's index + shift.
+constexpr int wallMirrors = 2;
+
 struct FaceLattice {
     StencilGrid grid;
-    Box nodes;
+    Box nodes; // from 0 on every axis but a slab window's
     NodeNumbering number;
-    int stored; // nodes along a that the field stores (the upper wall face is not)
+    Index3 shift{0, 0, 0}; // node index − field index
+    Index3 span{0, 0, 0};  // field indices on each wall axis: n (cells) or n + 1 (a's faces)
+    std::array<bool, 3> wall{false, false, false};
 };
 
 FaceLattice faceLattice(const TransferNodes& held, const Grid& cells, int a,
-                        std::atomic<bool>& outside) {
+                        std::atomic<bool>& outside, bool withMirrors = false) {
     StencilGrid g = held.stencilGrid(cells, outside);
-    StencilAxis& ax = g.axis[a];
-    ax.origin -= 0.5 * ax.spacing;
+    g.axis[a].origin -= 0.5 * g.axis[a].spacing;
     Box nodes = held.nodes;
-    const bool wallAxis = !ax.periodic && !ax.window;
-    if (wallAxis) {
-        ax.n += 1;
+    FaceLattice f{g, nodes, NodeNumbering(nodes)};
+    for (int d = 0; d < 3; ++d) {
+        StencilAxis& ax = f.grid.axis[d];
+        if (ax.periodic || ax.window) continue;
+        f.wall[std::size_t(d)] = true;
+        f.span[d] = cells.cells(d) + (d == a ? 1 : 0);
+        const int extra = (d == a ? 1 : 0) + (withMirrors ? 2 * wallMirrors : 0);
+        if (extra == 0) continue;
+        if (withMirrors) {
+            f.shift[d] = wallMirrors;
+            ax.origin -= wallMirrors * ax.spacing;
+        }
+        ax.n += extra;
         ax.sMax = std::nextafter(double(ax.n), 0.0);
-        nodes.hi[a] += 1;
+        f.nodes.hi[d] += extra;
     }
-    return {g, nodes, NodeNumbering(nodes), wallAxis ? cells.cells(a) : ax.heldNodes()};
+    f.number = NodeNumbering(f.nodes);
+    return f;
 }
 
-bool storedNode(const FaceLattice& f, int a, const Index3& at) {
-    return f.stored >= f.nodes.size(a) || at[a] < f.stored;
+// Node `at` of a lattice as the field's faces: value(i, j, k) for a stored face, zero for the
+// unstored upper wall face of a's own axis, and beyond a wall the mirror image of the face
+// inside (WallSlip in the header): odd for the normal component, even (free slip) or odd about
+// the wall's velocity (no slip; the velocity lane 0 only when lane0IsVelocity) for the others.
+template <class F>
+Node2 latticeValue(const FaceLattice& f, const Grid& cells, int a, Index3 at, WallSlip slip,
+                   bool lane0IsVelocity, const F& value) {
+    for (int d = 0; d < 3; ++d) at[d] -= f.shift[d];
+    double sign = 1, offset = 0;
+    for (int d = 0; d < 3; ++d) {
+        if (!f.wall[std::size_t(d)]) continue;
+        const int n = cells.cells(d);
+        int t = at[d];
+        if (d == a) { // faces 0..n: 0 and n on the walls, odd about them
+            if (t == n) return Node2{0.0, 0.0};
+            if (t < 0 || t > n) {
+                t = t < 0 ? -t : 2 * n - t;
+                sign = -sign;
+                offset = -offset;
+            }
+        } else if (t < 0 || t >= n) { // cells 0..n-1, mirrored about the wall face
+            const int side = t < 0 ? 0 : 1;
+            t = t < 0 ? -1 - t : 2 * n - 1 - t;
+            if (slip == WallSlip::noSlip) {
+                const double wall = cells.face(Face(2 * d + side)).velocity[a];
+                offset = 2 * wall - offset; // u_g = 2 u_w − u_in, composed at corners
+                sign = -sign;
+            }
+        }
+        at[d] = t;
+    }
+    Node2 v = sign * value(at[0], at[1], at[2]);
+    if (lane0IsVelocity) v[0] += offset;
+    return v;
 }
 
 // Column e of m c_{p,a} in lane 1 of a node value (lane 0, the mass, zero).
@@ -168,11 +216,12 @@ void gatherScheme(ParticleSet& p, KernelType kernel, const FaceLattice& f, int a
     });
 }
 
-// Component a's nodes from the field, zero on the unstored upper wall face.
+// A gather's nodes of component a (faceLattice withMirrors).
 template <class F>
-NodeBuffer2 faceNodes(const Grid& cells, const FaceLattice& f, int a, F&& value) {
+NodeBuffer2 faceNodes(const Grid& cells, const FaceLattice& f, int a, WallSlip slip,
+                      bool lane0IsVelocity, F&& value) {
     return makeNodeBuffer<2>(cells, f.nodes, [&](int i, int j, int k, Node2& n) {
-        if (storedNode(f, a, {i, j, k})) n = value(i, j, k);
+        n = latticeValue(f, cells, a, {i, j, k}, slip, lane0IsVelocity, value);
     });
 }
 
@@ -182,6 +231,14 @@ Vec3 facePosition(const Grid& g, int axis, int i, int j, int k) {
     Vec3 x = g.cellCentre(i, j, k);
     x[axis] -= 0.5 * g.spacing(axis);
     return x;
+}
+
+Grid faceGrid(const Grid& cells, int axis) {
+    Vec3 origin = cells.origin();
+    origin[axis] -= 0.5 * cells.spacing(axis);
+    Grid g(cells.cells(), origin, cells.length(), cells.faces());
+    g.setLocal(cells.local());
+    return g;
 }
 
 void particleToFacesMomentum(const ParticleSet& p, KernelType kernel, bool withAffine,
@@ -197,8 +254,25 @@ void particleToFaces(const ParticleSet& p, KernelType kernel, bool withAffine,
     transferToFaces(p, kernel, withAffine, true, faceMass, faceVelocity);
 }
 
+void faceVelocityFromMomentum(const VectorField& faceMass, const VectorField& faceMomentum,
+                              VectorField& faceVelocity) {
+    if (!(faceMass.interior() == faceMomentum.interior()) ||
+        !(faceVelocity.interior() == faceMomentum.interior()) || faceMass.components() != 3 ||
+        faceMomentum.components() != 3 || faceVelocity.components() != 3)
+        throw std::invalid_argument("faceVelocityFromMomentum: fields of different faces");
+    const auto m = faceMass.view();
+    const auto mu = faceMomentum.view();
+    auto u = faceVelocity.view();
+    parallelFor(faceMomentum.interior(), [&](int i, int j, int k) {
+        for (int a = 0; a < 3; ++a) {
+            const double ma = m(i, j, k, a);
+            u(i, j, k, a) = ma > 0.0 ? mu(i, j, k, a) / ma : 0.0;
+        }
+    });
+}
+
 void facesToParticles(ParticleSet& p, KernelType kernel, TransferScheme scheme, double flipRatio,
-                      const VectorField& uNew, const VectorField& uOld) {
+                      const VectorField& uNew, const VectorField& uOld, WallSlip slip) {
     const Grid& cells = uNew.grid();
     const TransferNodes held = transferNodes(uNew, 3, "facesToParticles: uNew");
     if (scheme == TransferScheme::flip || scheme == TransferScheme::blend)
@@ -213,11 +287,11 @@ void facesToParticles(ParticleSet& p, KernelType kernel, TransferScheme scheme, 
     const auto un = uNew.view();
     const auto uo = uOld.view();
     for (int a = 0; a < 3; ++a) {
-        const FaceLattice f = faceLattice(held, cells, a, outside);
+        const FaceLattice f = faceLattice(held, cells, a, outside, true);
         switch (scheme) {
         case TransferScheme::pic:
         case TransferScheme::apic: {
-            const auto nodes = faceNodes(cells, f, a, [&](int i, int j, int k) {
+            const auto nodes = faceNodes(cells, f, a, slip, true, [&](int i, int j, int k) {
                 return Node2{un(i, j, k, a), 0.0};
             });
             if (scheme == TransferScheme::pic)
@@ -227,14 +301,14 @@ void facesToParticles(ParticleSet& p, KernelType kernel, TransferScheme scheme, 
             break;
         }
         case TransferScheme::flip: {
-            const auto nodes = faceNodes(cells, f, a, [&](int i, int j, int k) {
+            const auto nodes = faceNodes(cells, f, a, slip, false, [&](int i, int j, int k) {
                 return Node2{un(i, j, k, a) - uo(i, j, k, a), 0.0};
             });
             gatherScheme<TransferScheme::flip>(p, kernel, f, a, nodes.data(), flipRatio);
             break;
         }
         case TransferScheme::blend: {
-            const auto nodes = faceNodes(cells, f, a, [&](int i, int j, int k) {
+            const auto nodes = faceNodes(cells, f, a, slip, true, [&](int i, int j, int k) {
                 return Node2{un(i, j, k, a), un(i, j, k, a) - uo(i, j, k, a)};
             });
             gatherScheme<TransferScheme::blend>(p, kernel, f, a, nodes.data(), flipRatio);
@@ -247,7 +321,7 @@ void facesToParticles(ParticleSet& p, KernelType kernel, TransferScheme scheme, 
 
 void interpolateFaces(const VectorField& u, KernelType kernel,
                       const std::array<std::vector<double>, 3>& x,
-                      std::array<std::vector<double>, 3>& values) {
+                      std::array<std::vector<double>, 3>& values, WallSlip slip) {
     const Grid& cells = u.grid();
     const TransferNodes held = transferNodes(u, 3, "interpolateFaces: u");
     std::atomic<bool> outside{false};
@@ -255,8 +329,8 @@ void interpolateFaces(const VectorField& u, KernelType kernel,
     for (auto& c : values) c.resize(n);
     const auto view = u.view();
     for (int a = 0; a < 3; ++a) {
-        const FaceLattice f = faceLattice(held, cells, a, outside);
-        const auto nodes = faceNodes(cells, f, a, [&](int i, int j, int k) {
+        const FaceLattice f = faceLattice(held, cells, a, outside, true);
+        const auto nodes = faceNodes(cells, f, a, slip, true, [&](int i, int j, int k) {
             return Node2{view(i, j, k, a), 0.0};
         });
         double* out = values[std::size_t(a)].data();
@@ -276,6 +350,50 @@ void interpolateFaces(const VectorField& u, KernelType kernel,
         });
     }
     requireInsideWindow(outside, "interpolateFaces");
+}
+
+void advectThroughFaces(ParticleSet& p, AdvectionScheme scheme, double dt, const VectorField& u,
+                        KernelType kernel, WallSlip slip) {
+    const std::size_t np = p.size();
+    if (scheme == AdvectionScheme::forwardEuler) {
+        for (int c = 0; c < 3; ++c) {
+            double* x = p.x[std::size_t(c)].data();
+            const double* v = p.v[std::size_t(c)].data();
+#pragma omp parallel for schedule(static)
+            for (std::size_t q = 0; q < np; ++q) x[q] += dt * v[q];
+        }
+        p.wrapPeriodic(u.grid());
+        return;
+    }
+    // Each stage's velocity at every particle, then the next stage's positions (not wrapped:
+    // the gathers take any position modulo the box).
+    using Points = std::array<std::vector<double>, 3>;
+    Points k1, k2, k3, stage = p.x;
+    interpolateFaces(u, kernel, p.x, k1, slip);
+    for (int c = 0; c < 3; ++c) {
+#pragma omp parallel for schedule(static)
+        for (std::size_t q = 0; q < np; ++q) stage[c][q] = p.x[c][q] + dt * k1[c][q];
+    }
+    interpolateFaces(u, kernel, stage, k2, slip);
+    if (scheme == AdvectionScheme::rk3) {
+        for (int c = 0; c < 3; ++c) {
+#pragma omp parallel for schedule(static)
+            for (std::size_t q = 0; q < np; ++q)
+                stage[c][q] = p.x[c][q] + 0.25 * dt * (k1[c][q] + k2[c][q]);
+        }
+        interpolateFaces(u, kernel, stage, k3, slip);
+    }
+    for (int c = 0; c < 3; ++c) {
+        double* x = p.x[std::size_t(c)].data();
+#pragma omp parallel for schedule(static)
+        for (std::size_t q = 0; q < np; ++q) {
+            const double step = scheme == AdvectionScheme::rk2
+                                    ? 0.5 * (k1[c][q] + k2[c][q])
+                                    : (k1[c][q] + k2[c][q] + 4.0 * k3[c][q]) / 6.0;
+            x[q] += dt * step;
+        }
+    }
+    p.wrapPeriodic(u.grid());
 }
 
 } // namespace fieldkit

@@ -10,8 +10,8 @@
 // node count on a periodic axis; on a wall axis the last face (i_a = n_a, the upper wall) is not
 // stored: the transfers hold it as a node whose value is the wall's normal velocity, zero (its
 // deposit is dropped), so that both walls are treated alike: the wall's face a node, the faces
-// beyond it dropped (particles/Stencil.hpp's wall rule). Slabs (-parallel, z): as for the cell
-// fields (particles/Transfer.hpp), the faces of a slab's cells and its ghost planes.
+// beyond it dropped in P2G and mirrored in the gathers (WallSlip below). Slabs (-parallel, z): as
+// for the cell fields (particles/Transfer.hpp), the faces of a slab's cells and its ghost planes.
 //
 // What holds, as for the cell-centred transfers: P2G conserves mass per component and linear
 // momentum exactly; APIC's round trip conserves angular momentum (METHODS §6, ℓ_p from
@@ -22,6 +22,7 @@
 
 #include "core/Field.hpp"
 #include "core/ParticleSet.hpp"
+#include "particles/Interpolation.hpp"
 #include "particles/Kernels.hpp"
 #include "particles/Transfer.hpp"
 
@@ -29,6 +30,9 @@ namespace fieldkit {
 
 // Component a's face position of cell index (i, j, k).
 Vec3 facePosition(const Grid& g, int axis, int i, int j, int k);
+// The grid whose cell centres are component a's faces (the cells shifted by −dx_a/2 along a),
+// e.g. for kernelInertia of a row of C_p.
+Grid faceGrid(const Grid& cells, int axis);
 
 // m_{i,a} = Σ_p w^a_ip m_p and (m u)_{i,a} = Σ_p w^a_ip m_p (v_{p,a} + c_{p,a}·(x^a_i − x_p)),
 // the affine term only when withAffine. Both face fields (3 components each) are overwritten.
@@ -38,16 +42,36 @@ void particleToFacesMomentum(const ParticleSet& p, KernelType kernel, bool withA
 void particleToFaces(const ParticleSet& p, KernelType kernel, bool withAffine,
                      VectorField& faceMass, VectorField& faceVelocity);
 
+// u_{i,a} = (m u)_{i,a} / m_{i,a} where m_{i,a} > 0, else 0, on the owned faces (a slab's,
+// after parallel::addGhostsToOwners). velocity may be the momentum field itself.
+void faceVelocityFromMomentum(const VectorField& faceMass, const VectorField& faceMomentum,
+                              VectorField& faceVelocity);
+
+// What the faces beyond a wall hold in a gather (G2P, interpolation, advection): mirror images
+// of the faces inside, so that a footprint near a wall sums to one. The normal component is odd
+// about the wall (no penetration; the wall face itself is 0); the tangential components are
+// even (free slip, an inviscid wall) or odd about the wall's velocity (no slip:
+// u_ghost = 2 u_wall − u_inside, a movingWall's velocity, 0 for a wall). P2G drops the entries
+// beyond a wall instead: u = (m u)/m does not need them.
+enum class WallSlip { free, noSlip };
+
 // Grid to particle per component, the schemes of gridToParticle (particles/Transfer.hpp) with
 // the face lattices: v_{p,a} = Σ_i w^a_ip u_{i,a} (pic, apic), the FLIP increment, the blend;
 // apic's c_{p,a} = D_p⁻¹ Σ_i w^a_ip u_{i,a} (x^a_i − x_p) (linear kernel: Σ_i u_{i,a} ∇w^a_ip).
 void facesToParticles(ParticleSet& p, KernelType kernel, TransferScheme scheme, double flipRatio,
-                      const VectorField& uNew, const VectorField& uOld);
+                      const VectorField& uNew, const VectorField& uOld,
+                      WallSlip slip = WallSlip::free);
 
 // values[a][q] = Σ_i w^a_i(x_q) u_{i,a}: the face field sampled at points (resized to match x).
 // A slab field must have its ghost planes filled, and the points must lie within them.
 void interpolateFaces(const VectorField& u, KernelType kernel,
                       const std::array<std::vector<double>, 3>& x,
-                      std::array<std::vector<double>, 3>& values);
+                      std::array<std::vector<double>, 3>& values, WallSlip slip = WallSlip::free);
+
+// Particle advection (particles/Interpolation.hpp's schemes) through a face field: euler with
+// v_p, rk2 and rk3 with each stage's velocity from interpolateFaces; wrapped into the box on
+// periodic axes. On a slab u's ghost planes must be filled and every stage stay within them.
+void advectThroughFaces(ParticleSet& p, AdvectionScheme scheme, double dt, const VectorField& u,
+                        KernelType kernel, WallSlip slip = WallSlip::free);
 
 } // namespace fieldkit

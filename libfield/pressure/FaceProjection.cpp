@@ -6,6 +6,7 @@
 
 #include "core/Loop.hpp"
 #include "parallel/Halo.hpp"
+#include "pressure/StaggeredFields.hpp"
 
 namespace fieldkit::pressure {
 
@@ -26,14 +27,6 @@ FaceProjection::FaceProjection(const PressureDomain& domain, PoissonSolver& solv
                                         " is not yet held on the staggered grid");
 }
 
-double FaceProjection::boxFaceVelocity(int a, int side) const {
-    const FaceCondition& f = domain_.grid().face(Face(2 * a + side));
-    switch (f.kind) {
-    case BoundaryKind::inlet: return f.velocity[a];
-    default: return 0.0; // walls; a moving wall moves along itself
-    }
-}
-
 void FaceProjection::applyFaceRules(VectorField& u) const {
     const Grid& g = domain_.grid();
     auto v = u.view();
@@ -45,7 +38,7 @@ void FaceProjection::applyFaceRules(VectorField& u) const {
             below[a] -= 1;
             const bool boxFace = at[a] == 0 && !g.periodic(a);
             if (boxFace)
-                v(i, j, k, a) = boxFaceVelocity(a, 0);
+                v(i, j, k, a) = boundaryFaceVelocity(g, a, 0);
             else if (solidCell(domain_, i, j, k) ||
                      solidCell(domain_, below[0], below[1], below[2]))
                 v(i, j, k, a) = 0.0;
@@ -54,39 +47,11 @@ void FaceProjection::applyFaceRules(VectorField& u) const {
 }
 
 void FaceProjection::divergence(const VectorField& u, ScalarField& out) const {
-    const Grid& g = domain_.grid();
-    const VectorField w = parallel::withGhosts(u, 1, domain_.slabs(), domain_.communicator());
-    const auto v = w.view();
-    auto o = out.view();
-    parallelFor(g.local(), [&](int i, int j, int k) {
-        if (!domain_.fluid(i, j, k)) {
-            o(i, j, k) = 0.0;
-            return;
-        }
-        const Index3 at{i, j, k};
-        double div = 0.0;
-        for (int a = 0; a < 3; ++a) {
-            if (g.cells(a) == 1) continue;
-            Index3 above = at;
-            above[a] += 1;
-            const bool upperBoxFace = above[a] == g.cells(a) && !g.periodic(a);
-            const double upper = upperBoxFace ? boxFaceVelocity(a, 1)
-                                 : solidCell(domain_, above[0], above[1], above[2])
-                                     ? 0.0
-                                     : v(above[0], above[1], above[2], a);
-            div += (upper - v(i, j, k, a)) / g.spacing(a);
-        }
-        o(i, j, k) = div;
-    });
+    faceDivergence(domain_, u, out);
 }
 
 double FaceProjection::maxDivergence(const VectorField& u) const {
-    ScalarField d(domain_.grid(), 1, 0, "divU");
-    divergence(u, d);
-    const auto v = d.view();
-    double m = 0;
-    loopSerial(d.interior(), [&](int i, int j, int k) { m = std::max(m, std::abs(v(i, j, k))); });
-    return domain_.communicator().max(m);
+    return maxFaceDivergence(domain_, u);
 }
 
 PoissonReport FaceProjection::project(VectorField& u, ScalarField& p, double rho, double dt) const {

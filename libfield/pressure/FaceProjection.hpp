@@ -31,15 +31,11 @@ public:
 
     // Sets the faces the rules above prescribe (solid and box faces); project() does it first.
     void applyFaceRules(VectorField& u) const;
-    // out = D u on the fluid cells, 0 elsewhere (out: this rank's slab). Collective.
+    // pressure/StaggeredFields.hpp's faceDivergence and maxFaceDivergence on the domain.
     void divergence(const VectorField& u, ScalarField& out) const;
-    // max |D u| over the fluid cells of every rank. Collective.
     double maxDivergence(const VectorField& u) const;
 
 private:
-    // The normal velocity a box face prescribes on axis a, side 0 (min) or 1 (max).
-    double boxFaceVelocity(int a, int side) const;
-
     const PressureDomain& domain_;
     PoissonSolver& solver_;
 };

@@ -1,42 +1,54 @@
 #include "PicFiles.hpp"
 
+#include "PicSteps.hpp"
 #include "core/Error.hpp"
 #include "io/FieldFile.hpp"
 #include "io/FiniteCheck.hpp"
 #include "io/ParticleFile.hpp"
 #include "parallel/Halo.hpp"
-#include "particles/Interpolation.hpp"
+#include "particles/FaceTransfer.hpp"
 #include "particles/Seeding.hpp"
+#include "pressure/StaggeredFields.hpp"
 
 namespace fieldkit::pic3d {
 
 namespace {
 
-// C_p from one APIC grid-to-particle of the grid velocity (ghosts filled), keeping v_p.
-void affineFromGrid(ParticleSet& p, const Settings& settings, const VectorField& U) {
+// C_p from one APIC grid-to-particle of the face velocity (ghosts filled), keeping v_p.
+void affineFromFaces(ParticleSet& p, const Settings& settings, const VectorField& faces) {
     if (!p.hasAffine()) p.enableAffine();
     const auto v = p.v;
-    gridToParticle(p, settings.kernel, TransferScheme::apic, 0.0, U, U);
+    facesToParticles(p, settings.kernel, TransferScheme::apic, 0.0, faces, faces);
     p.v = v;
 }
 
 } // namespace
 
 Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry& start, State& s,
-                    const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm) {
+                    const pressure::PressureDomain& domain) {
     const Grid& g = c.grid();
+    const parallel::SlabDecomposition& slabs = domain.slabs();
+    const parallel::Communicator& comm = domain.communicator();
     const auto fieldsPath = start.path / "fields.h5";
     if (!std::filesystem::exists(fieldsPath))
         throw InputError(fieldsPath.string() +
                          ": not found; expected the start time's fields (run setFields)");
     const io::FieldFileReader fields(fieldsPath, slabs.localGrid());
-    fields.read("U", s.gridVelocity);
-    io::requireFinite(s.gridVelocity, fieldsPath, "U", comm);
+    fields.read("U", s.cellVelocity);
+    io::requireFinite(s.cellVelocity, fieldsPath, "U", comm);
+    // A time pic3d wrote holds its faces; a start from setFields' cell-centred U gets their
+    // means.
+    if (fields.has("Uf")) {
+        fields.read("Uf", s.faceVelocity);
+        io::requireFinite(s.faceVelocity, fieldsPath, "Uf", comm);
+    } else {
+        pressure::facesFromCells(domain, s.cellVelocity, s.faceVelocity);
+    }
     if (fields.has("p")) fields.read("p", s.pressure);
     Start result;
     result.time = fields.meta().time;
     result.step = fields.meta().step;
-    parallel::fillGhosts(s.gridVelocity, slabs, comm); // seeding and APIC's C read across faces
+    parallel::fillGhosts(s.faceVelocity, slabs, comm); // APIC's C reads across slab faces
 
     const auto particlesPath = start.path / "particles.h5";
     if (std::filesystem::exists(particlesPath)) {
@@ -47,18 +59,24 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
     } else {
         s.particles = seedParticlesOfCells(g, slabs.localGrid().local(), settings.particlesPerCell,
                                            settings.seed, c.physics().rho);
-        interpolate(s.gridVelocity, settings.kernel, s.particles.x, s.particles.v);
+        // The condition's velocity, U, as setFields seeds it (cell-centred, across slab faces).
+        const VectorField U =
+            comm.isParallel()
+                ? parallel::withGhosts(s.cellVelocity, transferGhostPlanes, slabs, comm)
+                : s.cellVelocity;
+        interpolate(U, settings.kernel, s.particles.x, s.particles.v);
         result.seeded = true;
     }
     if (settings.transfer == TransferScheme::apic && !s.particles.hasAffine())
-        affineFromGrid(s.particles, settings, s.gridVelocity);
+        affineFromFaces(s.particles, settings, s.faceVelocity);
     return result;
 }
 
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Case& c,
                     const State& s, const parallel::Communicator& comm) {
-    io::FieldFileWriter fields(dir / "fields.h5", s.gridVelocity.grid(), meta, comm);
-    fields.write("U", s.gridVelocity);
+    io::FieldFileWriter fields(dir / "fields.h5", s.faceVelocity.grid(), meta, comm);
+    fields.write("U", s.cellVelocity);
+    fields.write("Uf", s.faceVelocity);
     fields.write("p", s.pressure);
     fields.close();
     io::writeParticles(dir / "particles.h5", c.grid(), meta, s.particles, comm);

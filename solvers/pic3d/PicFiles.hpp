@@ -1,5 +1,5 @@
 #pragma once
-// pic3d's time directories: fields.h5 (U, p) and particles.h5 (x, v, mass, and C for APIC),
+// pic3d's time directories: fields.h5 (U, Uf, p) and particles.h5 (x, v, mass, and C for APIC),
 // read by this rank's slab and written collectively under -parallel (serially the plain files).
 #include <cstdint>
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "io/TimeDirectories.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/SlabDecomposition.hpp"
+#include "pressure/PressureDomain.hpp"
 
 namespace fieldkit::pic3d {
 
@@ -20,12 +21,13 @@ struct Start {
     bool seeded = false; // particles were seeded here (no particles.h5 in the start time)
 };
 
-// Reads the start time: U (and p) of this rank's slab from fields.h5, the slab's particles from
-// particles.h5 when present (written by any number of ranks), otherwise seeded from U in the
-// slab's cells (the serial seeding, split by slab). APIC particles without C get it from one
-// grid-to-particle of U. s lives on slabs.localGrid() (the whole grid serially).
+// Reads the start time: U, Uf (the faces; their means of U when absent: a start from
+// setFields) and p of this rank's slab from fields.h5, the slab's particles from particles.h5
+// when present (written by any number of ranks), otherwise seeded from U in the slab's cells
+// (the serial seeding, split by slab). APIC particles without C get it from one grid-to-particle
+// of the faces. s lives on the domain's slab grid (the whole grid serially).
 Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry& start, State& s,
-                    const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm);
+                    const pressure::PressureDomain& domain);
 
 // Collective: the same files as a serial run, whatever the rank count.
 void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, const Case& c,

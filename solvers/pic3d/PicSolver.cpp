@@ -5,7 +5,9 @@
 #include "PicFiles.hpp"
 #include "PicSteps.hpp"
 #include "core/Error.hpp"
+#include "particles/FaceTransfer.hpp"
 #include "particles/Kernels.hpp"
+#include "pressure/StaggeredFields.hpp"
 #include "run/Health.hpp"
 
 namespace fieldkit::pic3d {
@@ -29,16 +31,21 @@ std::unique_ptr<Spectral> makeSpectral(const Case& c, const parallel::SlabDecomp
 PicSolver::PicSolver(const Case& c, const Settings& settings,
                      const parallel::SlabDecomposition& slabs, SolverRun& run, Log& log)
     : case_(c), settings_(settings), run_(run), comm_(run.communicator()), slabs_(slabs),
-      spectral_(makeSpectral(c, slabs_, comm_)),
+      spectral_(makeSpectral(c, slabs_, comm_)), domain_(slabs_, comm_),
       s_(slabs_.localGrid(), comm_.isParallel() ? transferGhostPlanes : 0) {
     const Grid& grid = c.grid();
-    const Start start = readStartTime(c, settings_, run.start(), s_, slabs_, comm_);
+    if (settings_.projection != Projection::none) {
+        poisson_ = pressure::makePoissonSolver(pressure::automaticMethod(domain_), domain_);
+        projection_ = std::make_unique<pressure::FaceProjection>(domain_, *poisson_);
+    }
+    const Start start = readStartTime(c, settings_, run.start(), s_, domain_);
+    updateFields();
     run.startClock(start.time, start.step);
     const std::int64_t particles = comm_.sum(std::int64_t(s_.particles.size()));
     log.info("Starting from time " + run.start().name + " with " + std::to_string(particles) +
              " particles" + (start.seeded ? " seeded from U" : "") + "; transfer " +
              std::string(toString(settings_.transfer)) + ", kernel " +
-             std::string(toString(settings_.kernel)) +
+             std::string(toString(settings_.kernel)) + " on the staggered grid" +
              (settings_.splitting == Splitting::reflection
                   ? "; advection-reflection (METHODS 2a, two projections per step)"
                   : ""));
@@ -58,7 +65,8 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
     const auto csvPath = c.postProcessing() / "diagnostics.csv";
     if (comm_.isRoot())
         csv_ = std::make_unique<DiagnosticsCsv>(csvPath, grid, false,
-                                                std::vector<std::string>{"dissipationFromEnergy"});
+                                                std::vector<std::string>{"dissipationFromEnergy"},
+                                                staggeredDivergence);
     if (run.restarted()) energyRate_.restoreFromCsv(csvPath, comm_);
     d_ = diagnostics();
     initialEnergy_ = d_.kineticEnergy;
@@ -88,10 +96,11 @@ void PicSolver::step(double dt) {
 void PicSolver::stepFirstOrder(double dt) {
     const PhysicalProperties& physics = case_.physics();
     StageTimes& t = stages();
-    t.time("advect", [&] { advectParticles(s_, settings_, dt, s_.gridVelocity, slabs_, comm_); });
+    t.time("advect", [&] { advectParticles(s_, settings_, dt, s_.faceVelocity, slabs_, comm_); });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), dt); });
-    t.time("projection", [&] { projectVelocity(s_, settings_, spectral_.get(), physics.rho, dt); });
+    t.time("projection",
+           [&] { projectVelocity(s_, settings_, projection_.get(), physics.rho, dt); });
     t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
 }
 
@@ -103,7 +112,7 @@ void PicSolver::stepWithReflection(double dt) {
     StageTimes& t = stages();
     t.time("advect", [&] {
         keepStartOfStep(s_);
-        advectParticles(s_, settings_, half, s_.gridVelocity, slabs_, comm_);
+        advectParticles(s_, settings_, half, s_.faceVelocity, slabs_, comm_);
     });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] {
@@ -111,13 +120,13 @@ void PicSolver::stepWithReflection(double dt) {
         keepUnprojectedVelocity(s_);
     });
     t.time("projection",
-           [&] { projectVelocity(s_, settings_, spectral_.get(), physics.rho, half); });
+           [&] { projectVelocity(s_, settings_, projection_.get(), physics.rho, half); });
     t.time("reflection", [&] { reflectToParticles(s_, settings_, slabs_, comm_); });
     t.time("advect", [&] { advectSecondHalf(s_, settings_, half, slabs_, comm_); });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), half); });
     t.time("projection",
-           [&] { projectVelocity(s_, settings_, spectral_.get(), physics.rho, half); });
+           [&] { projectVelocity(s_, settings_, projection_.get(), physics.rho, half); });
     t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
 }
 
@@ -125,15 +134,20 @@ void PicSolver::stepWithReflection(double dt) {
 Diagnostics PicSolver::diagnostics() const {
     DiagnosticsInput in;
     in.grid = &case_.grid();
-    in.U = &s_.gridVelocity;
+    in.U = &s_.cellVelocity;
+    in.maxDivergence = pressure::maxFaceDivergence(domain_, s_.faceVelocity);
     in.rho0 = case_.physics().rho;
     in.nu = case_.physics().nu;
     in.particles = &s_.particles;
     in.spectral = spectral_.get();
     const KernelType kernel = settings_.kernel;
-    const Grid& g = case_.grid();
-    if (settings_.transfer == TransferScheme::apic)
-        in.inertia = [kernel, &g](const Vec3& x) { return kernelInertia(kernel, g, x); };
+    if (settings_.transfer == TransferScheme::apic) {
+        const std::array<Grid, 3> faces{faceGrid(case_.grid(), 0), faceGrid(case_.grid(), 1),
+                                        faceGrid(case_.grid(), 2)};
+        in.inertia = [kernel, faces](const Vec3& x, int a) {
+            return kernelInertia(kernel, faces[std::size_t(a)], x);
+        };
+    }
     return computeDiagnostics(in, slabs_, comm_);
 }
 
@@ -143,6 +157,7 @@ void PicSolver::writeRow(const Diagnostics& row) {
 }
 
 void PicSolver::sample() {
+    updateFields();
     d_ = diagnostics();
     HealthRules rules;
     if (initialEnergy_ > 0) {
@@ -160,7 +175,12 @@ void PicSolver::flush() {
     if (csv_) csv_->flush();
 }
 
+void PicSolver::updateFields() {
+    pressure::cellsFromFaces(domain_, s_.faceVelocity, s_.cellVelocity);
+}
+
 void PicSolver::write(const std::filesystem::path& dir, const io::FileMeta& meta) {
+    updateFields();
     writeTimeFiles(dir, meta, case_, s_, comm_);
 }
 
@@ -172,7 +192,7 @@ std::string PicSolver::summary(double dt) const {
 }
 
 const Field<double>* PicSolver::field(std::string_view name) const {
-    if (name == "U") return &s_.gridVelocity;
+    if (name == "U") return &s_.cellVelocity;
     if (name == "p") return &s_.pressure;
     return nullptr;
 }

@@ -12,6 +12,9 @@
 #include "diagnostics/EnergyRate.hpp"
 #include "output/DiagnosticsCsv.hpp"
 #include "parallel/SlabDecomposition.hpp"
+#include "pressure/FaceProjection.hpp"
+#include "pressure/PoissonSolver.hpp"
+#include "pressure/PressureDomain.hpp"
 #include "run/Log.hpp"
 #include "run/Solver.hpp"
 #include "spectral/Spectral.hpp"
@@ -33,6 +36,7 @@ public:
     std::string summary(double dt) const override;
     int diagnosticsInterval() const override { return settings_.diagnosticsInterval; }
     const Field<double>* field(std::string_view name) const override;
+    void updateFields() override;
 
 private:
     void stepFirstOrder(double dt);
@@ -46,6 +50,9 @@ private:
     const parallel::Communicator& comm_;
     const parallel::SlabDecomposition& slabs_; // serially the whole grid
     std::unique_ptr<Spectral> spectral_;       // on a periodic box; null with walls
+    pressure::PressureDomain domain_;          // the cells and face rules of the staggered grid
+    std::unique_ptr<pressure::PoissonSolver> poisson_;     // null with projection = none
+    std::unique_ptr<pressure::FaceProjection> projection_; // likewise
     State s_;
     std::unique_ptr<DiagnosticsCsv> csv_; // rank 0's
     EnergyRate energyRate_;               // −dE/dt from the rows so far (METHODS §6)

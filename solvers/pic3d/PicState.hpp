@@ -1,6 +1,8 @@
 #pragma once
-// Everything a pic3d step reads and writes; an exact restart needs the particles (with C for
-// APIC) and the grid velocity (advection through the grid uses it), both written every time.
+// Everything a pic3d step reads and writes. The velocity lives on the staggered (MAC) grid of
+// METHODS §3a (particles/FaceTransfer.hpp's layout); its cell-centred means are what is written
+// as U and sampled. An exact restart needs the particles (with C for APIC) and the face
+// velocity (advection through the grid uses it), both written every time.
 #include <array>
 #include <vector>
 
@@ -11,13 +13,14 @@ namespace fieldkit::pic3d {
 
 struct State {
     ParticleSet particles;
-    ScalarField gridMass;        // m_i
-    VectorField gridVelocity;    // v_i: after the projection, the field written as U
-    VectorField gridVelocityOld; // v_i^old: the particle-to-grid velocity, for FLIP
+    VectorField faceMass;        // m_{i,a}, per face component
+    VectorField faceVelocity;    // u_{i,a}: after the projection, written as Uf
+    VectorField faceVelocityOld; // the particle-to-grid velocity, for FLIP
+    VectorField cellVelocity;    // U: the faces' means at the cell centres
     ScalarField pressure;        // p from the projection
 
     // Advection-reflection's (METHODS §2a) values within a step, made on its first use:
-    // u⁰ (the grid velocity the step starts from), the velocity after the first half's forces
+    // u⁰ (the face velocity the step starts from), the velocity after the first half's forces
     // (the reflection mirrors the projection alone) and, for euler advection, v_p before the
     // reflection (v_p⁰: advection does not change it).
     VectorField startVelocity;
@@ -27,8 +30,9 @@ struct State {
     // g is the whole grid serially, this rank's slab grid under -parallel, where the transfer
     // fields carry `ghosts` ghost planes (the kernels' reach across the slab faces).
     explicit State(const Grid& g, int ghosts = 0)
-        : gridMass(g, 1, ghosts, "m"), gridVelocity(g, 3, ghosts, "U"),
-          gridVelocityOld(g, 3, ghosts, "Uold"), pressure(g, 1, 0, "p") {}
+        : faceMass(g, 3, ghosts, "m"), faceVelocity(g, 3, ghosts, "Uf"),
+          faceVelocityOld(g, 3, ghosts, "Ufold"), cellVelocity(g, 3, 0, "U"),
+          pressure(g, 1, 0, "p") {}
 };
 
 } // namespace fieldkit::pic3d

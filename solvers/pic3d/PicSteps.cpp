@@ -6,17 +6,17 @@
 #include "core/Loop.hpp"
 #include "parallel/Halo.hpp"
 #include "parallel/ParticleMigration.hpp"
-#include "particles/Interpolation.hpp"
+#include "particles/FaceTransfer.hpp"
 
 namespace fieldkit::pic3d {
 
 void advectParticles(State& s, const Settings& settings, double dt, const VectorField& through,
                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm) {
     if (!comm.isParallel() || settings.advection == AdvectionScheme::forwardEuler) {
-        advect(s.particles, settings.advection, dt, through, settings.kernel);
+        advectThroughFaces(s.particles, settings.advection, dt, through, settings.kernel);
     } else {
         const VectorField u = parallel::withGhosts(through, advectionGhostPlanes, slabs, comm);
-        advect(s.particles, settings.advection, dt, u, settings.kernel);
+        advectThroughFaces(s.particles, settings.advection, dt, u, settings.kernel);
     }
     if (comm.isParallel()) parallel::migrateParticles(s.particles, slabs, comm); // wrapped above
 }
@@ -25,50 +25,47 @@ void transferToGrid(State& s, const Settings& settings, const parallel::SlabDeco
                     const parallel::Communicator& comm) {
     const bool affine = settings.transfer == TransferScheme::apic;
     if (!comm.isParallel()) {
-        particleToGrid(s.particles, settings.kernel, affine, s.gridMass, s.gridVelocity);
-        std::copy(s.gridVelocity.data(), s.gridVelocity.data() + s.gridVelocity.size(),
-                  s.gridVelocityOld.data());
+        particleToFaces(s.particles, settings.kernel, affine, s.faceMass, s.faceVelocity);
+        std::copy(s.faceVelocity.data(), s.faceVelocity.data() + s.faceVelocity.size(),
+                  s.faceVelocityOld.data());
         return;
     }
-    particleToGridMomentum(s.particles, settings.kernel, affine, s.gridMass, s.gridVelocity);
-    parallel::addGhostsToOwners(s.gridMass, slabs, comm);
-    parallel::addGhostsToOwners(s.gridVelocity, slabs, comm);
-    velocityFromMomentum(s.gridMass, s.gridVelocity, s.gridVelocity);
-    // FLIP and the blend read v_i^old across the slab faces too.
+    particleToFacesMomentum(s.particles, settings.kernel, affine, s.faceMass, s.faceVelocity);
+    parallel::addGhostsToOwners(s.faceMass, slabs, comm);
+    parallel::addGhostsToOwners(s.faceVelocity, slabs, comm);
+    faceVelocityFromMomentum(s.faceMass, s.faceVelocity, s.faceVelocity);
+    // FLIP and the blend read u^old across the slab faces too.
     if (settings.transfer == TransferScheme::flip || settings.transfer == TransferScheme::blend)
-        parallel::fillGhosts(s.gridVelocity, slabs, comm);
-    std::copy(s.gridVelocity.data(), s.gridVelocity.data() + s.gridVelocity.size(),
-              s.gridVelocityOld.data());
+        parallel::fillGhosts(s.faceVelocity, slabs, comm);
+    std::copy(s.faceVelocity.data(), s.faceVelocity.data() + s.faceVelocity.size(),
+              s.faceVelocityOld.data());
 }
 
 void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt) {
     if (physics.g.squaredNorm() > 0) {
-        auto v = s.gridVelocity.view();
-        const auto m = s.gridMass.view();
+        auto v = s.faceVelocity.view();
+        const auto m = s.faceMass.view();
         const Vec3 dv = dt * physics.g;
-        parallelFor(s.gridVelocity.interior(), [&](int i, int j, int k) {
-            if (m(i, j, k) > 0)
-                for (int c = 0; c < 3; ++c) v(i, j, k, c) += dv[c];
+        parallelFor(s.faceVelocity.interior(), [&](int i, int j, int k) {
+            for (int c = 0; c < 3; ++c)
+                if (m(i, j, k, c) > 0) v(i, j, k, c) += dv[c];
         });
     }
-    if (physics.nu > 0) spectral->diffuse(s.gridVelocity, physics.nu, dt);
+    if (physics.nu > 0) spectral->diffuse(s.faceVelocity, physics.nu, dt);
 }
 
-void projectVelocity(State& s, const Settings& settings, Spectral* spectral, double rho,
-                     double dt) {
+void projectVelocity(State& s, const Settings& settings, const pressure::FaceProjection* projection,
+                     double rho, double dt) {
     if (settings.projection == Projection::none) return;
-    const Derivative d = settings.projection == Projection::spectral
-                             ? Derivative::spectral
-                             : Derivative::centralDifference;
-    spectral->project(s.gridVelocity, s.pressure, rho, dt, d);
+    projection->project(s.faceVelocity, s.pressure, rho, dt);
 }
 
 void transferToParticles(State& s, const Settings& settings,
                          const parallel::SlabDecomposition& slabs,
                          const parallel::Communicator& comm) {
-    parallel::fillGhosts(s.gridVelocity, slabs, comm);
-    gridToParticle(s.particles, settings.kernel, settings.transfer, settings.flipRatio,
-                   s.gridVelocity, s.gridVelocityOld);
+    parallel::fillGhosts(s.faceVelocity, slabs, comm);
+    facesToParticles(s.particles, settings.kernel, settings.transfer, settings.flipRatio,
+                     s.faceVelocity, s.faceVelocityOld);
 }
 
 namespace {
@@ -91,9 +88,9 @@ void copyInto(const VectorField& from, VectorField& to) {
 }
 } // namespace
 
-void keepStartOfStep(State& s) { copyInto(s.gridVelocity, s.startVelocity); }
+void keepStartOfStep(State& s) { copyInto(s.faceVelocity, s.startVelocity); }
 
-void keepUnprojectedVelocity(State& s) { copyInto(s.gridVelocity, s.unprojectedVelocity); }
+void keepUnprojectedVelocity(State& s) { copyInto(s.faceVelocity, s.unprojectedVelocity); }
 
 void reflectToParticles(State& s, const Settings& settings,
                         const parallel::SlabDecomposition& slabs,
@@ -103,10 +100,10 @@ void reflectToParticles(State& s, const Settings& settings,
     if (settings.advection == AdvectionScheme::forwardEuler)
         s.startParticleVelocity = s.particles.v;
     VectorField reflected;
-    twiceMinus(s.gridVelocity, s.unprojectedVelocity, reflected);
+    twiceMinus(s.faceVelocity, s.unprojectedVelocity, reflected);
     parallel::fillGhosts(reflected, slabs, comm);
-    gridToParticle(s.particles, settings.kernel, settings.transfer, settings.flipRatio, reflected,
-                   s.gridVelocityOld);
+    facesToParticles(s.particles, settings.kernel, settings.transfer, settings.flipRatio, reflected,
+                     s.faceVelocityOld);
 }
 
 void advectSecondHalf(State& s, const Settings& settings, double dt,
@@ -114,13 +111,13 @@ void advectSecondHalf(State& s, const Settings& settings, double dt,
                       const parallel::Communicator& comm) {
     if (settings.advection != AdvectionScheme::forwardEuler) {
         VectorField extrapolated;
-        twiceMinus(s.gridVelocity, s.startVelocity, extrapolated);
+        twiceMinus(s.faceVelocity, s.startVelocity, extrapolated);
         advectParticles(s, settings, dt, extrapolated, slabs, comm);
         return;
     }
-    parallel::fillGhosts(s.gridVelocity, slabs, comm);
+    parallel::fillGhosts(s.faceVelocity, slabs, comm);
     std::array<std::vector<double>, 3> half;
-    interpolate(s.gridVelocity, settings.kernel, s.particles.x, half);
+    interpolateFaces(s.faceVelocity, settings.kernel, s.particles.x, half);
     ParticleSet& p = s.particles;
     const std::size_t n = p.size();
     for (int c = 0; c < 3; ++c) {
@@ -130,7 +127,7 @@ void advectSecondHalf(State& s, const Settings& settings, double dt,
 #pragma omp parallel for schedule(static)
         for (std::size_t q = 0; q < n; ++q) x[q] += dt * (2 * uh[q] - v0[q]);
     }
-    p.wrapPeriodic(s.gridVelocity.grid());
+    p.wrapPeriodic(s.faceVelocity.grid());
     if (comm.isParallel()) parallel::migrateParticles(p, slabs, comm);
 }
 

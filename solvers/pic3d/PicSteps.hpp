@@ -1,6 +1,7 @@
 #pragma once
-// The steps of one pic3d time step, in the order of METHODS.md section 2, on this rank's slab
-// of the grid and its particles; with the serial stand-in communicator (the slab is the whole
+// The steps of one pic3d time step, in the order of METHODS.md section 2, on the staggered
+// grid of section 3a (each velocity component on its faces), on this rank's slab of the grid
+// and its particles; with the serial stand-in communicator (the slab is the whole
 // grid) they are the serial steps and make no MPI call.
 #include <optional>
 
@@ -9,6 +10,7 @@
 #include "case/Case.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/SlabDecomposition.hpp"
+#include "pressure/FaceProjection.hpp"
 #include "spectral/Spectral.hpp"
 
 namespace fieldkit::pic3d {
@@ -22,23 +24,25 @@ constexpr int transferGhostPlanes = 3;
 // of it) before the 3 planes of a transfer: 5.
 constexpr int advectionGhostPlanes = 5;
 
-// 1. x_p += dt v_p (euler) or through the grid velocity `through` (rk2, rk3: the last projected
-//    field, s.gridVelocity, in METHODS §2's step); wrapped into the box. On slabs each particle
+// 1. x_p += dt v_p (euler) or through the face velocity `through` (rk2, rk3: the last projected
+//    field, s.faceVelocity, in METHODS §2's step); wrapped into the box. On slabs each particle
 //    then migrates to the rank owning its cell; rk2 and rk3 sample a copy of the velocity with
 //    advectionGhostPlanes filled.
 void advectParticles(State& s, const Settings& settings, double dt, const VectorField& through,
                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm);
-// 2. m_i, v_i from the particles (with APIC's affine term); v_i^old kept for FLIP. On slabs
-//    m_i and (mv)_i go into the slab and its ghost planes, the ghosts are added into the cells
-//    they image (parallel::addGhostsToOwners), then v_i = (mv)_i / m_i.
+// 2. m_{i,a}, u_{i,a} from the particles on each component's faces (with APIC's affine term);
+//    u^old kept for FLIP. On slabs m and (mu) go into the slab and its ghost planes, the ghosts
+//    are added into the faces they image (parallel::addGhostsToOwners), then u = (mu) / m.
 void transferToGrid(State& s, const Settings& settings, const parallel::SlabDecomposition& slabs,
                     const parallel::Communicator& comm);
-// 3. v_i += g dt where m_i > 0, and the exact viscous factor exp(-nu k^2 dt) (spectral may be
-//    null when nu = 0: a box with walls).
+// 3. u_{i,a} += g_a dt where m_{i,a} > 0, and the exact viscous factor exp(-nu k^2 dt) on each
+//    component (spectral may be null when nu = 0: a box with walls).
 void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt);
-// 4. v_i <- P v_i, and the pressure p (spectral may be null with projection = none).
-void projectVelocity(State& s, const Settings& settings, Spectral* spectral, double rho, double dt);
-// 5. v_p (and C_p) from the grid; on slabs the ghost planes of v_i filled from their owners
+// 4. u <- u − (dt/rho) G p with D u = 0 (pressure/FaceProjection.hpp), and the pressure p
+//    (projection may be null with projection = none).
+void projectVelocity(State& s, const Settings& settings, const pressure::FaceProjection* projection,
+                     double rho, double dt);
+// 5. v_p (and C_p) from the faces; on slabs the ghost planes of u filled from their owners
 //    first.
 void transferToParticles(State& s, const Settings& settings,
                          const parallel::SlabDecomposition& slabs,

@@ -274,7 +274,9 @@ TEST(SlabDiagnostics, ParticleDiagnosticsOnSlabsEqualSerialToRoundOff) {
     fillVelocity(Us);
     Spectral spectral(g, FftPlanner::estimate);
     Spectral slabSpectral(slabs, comm, FftPlanner::estimate);
-    const auto inertia = [&g](const Vec3& x) { return kernelInertia(KernelType::quadratic, g, x); };
+    const auto inertia = [&g](const Vec3& x, int) {
+        return kernelInertia(KernelType::quadratic, g, x);
+    };
     DiagnosticsInput in;
     in.grid = &g;
     in.U = &U;

@@ -149,7 +149,7 @@ TEST(Diagnostics, ApicAffinePartOfAngularMomentum) {
     C(1, 0) = w;
     p.setAffine(0, C);
     const Vec3 L = particleAngularMomentum(
-        p, g, [&](const Vec3&) { return Mat3(dInertia * Mat3::Identity()); });
+        p, g, [&](const Vec3&, int) { return Mat3(dInertia * Mat3::Identity()); });
     EXPECT_NEAR(L[2], 1.5 * 2 * w * dInertia, 1e-16);
     EXPECT_EQ(L[0], 0.0);
     EXPECT_EQ(particleAngularMomentum(p, g, {})[2], 0.0); // without D: no affine part

@@ -59,13 +59,6 @@ VectorField randomFaceField(const Grid& g, unsigned seed) {
     return u;
 }
 
-// The grid whose cell centres are component a's faces.
-Grid faceGrid(const Grid& g, int a) {
-    Vec3 origin = g.origin();
-    origin[a] -= 0.5 * g.spacing(a);
-    return Grid(g.cells(), origin, g.length(), g.faces());
-}
-
 // METHODS §6: Σ m [(x - x_c) × v + ℓ], ℓ = ε : Bᵀ with row a of B = c_a D^a, D^a the inertia
 // of component a's face lattice (position dependent for the linear kernel only).
 struct Totals {

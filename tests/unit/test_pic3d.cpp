@@ -1,6 +1,6 @@
-// pic3d's steps driven directly: APIC keeps a rotating ball's angular momentum to round-off
-// (Jiang et al. 2015) where PIC loses it, and each projection leaves its own divergence at
-// round-off on the particle-to-grid velocity.
+// pic3d's steps driven directly, on the staggered grid: APIC keeps a rotating ball's angular
+// momentum to round-off (Jiang et al. 2015 §5, one affine row per face component) where PIC
+// loses it, and the projection leaves the faces' divergence at round-off.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +10,9 @@
 #include "PicSteps.hpp"
 #include "core/Loop.hpp"
 #include "diagnostics/Diagnostics.hpp"
+#include "particles/FaceTransfer.hpp"
 #include "particles/Seeding.hpp"
+#include "pressure/StaggeredFields.hpp"
 
 using namespace fieldkit;
 using namespace fieldkit::pic3d;
@@ -31,22 +33,23 @@ State rotatingBall(const Grid& g, const Settings& s, double omega) {
     for (std::size_t p = 0; p < state.particles.size(); ++p)
         state.particles.setVelocity(p, rigid(state.particles.position(p)));
     loopSerial(g.global(), [&](int i, int j, int k) {
-        const Vec3 v = rigid(g.cellCentre(i, j, k));
-        for (int a = 0; a < 3; ++a) state.gridVelocity(i, j, k, a) = v[a];
+        for (int a = 0; a < 3; ++a)
+            state.faceVelocity(i, j, k, a) = rigid(facePosition(g, a, i, j, k))[a];
     });
     if (s.transfer == TransferScheme::apic) {
         state.particles.enableAffine();
         const auto v = state.particles.v;
-        gridToParticle(state.particles, s.kernel, TransferScheme::apic, 0, state.gridVelocity,
-                       state.gridVelocity);
+        facesToParticles(state.particles, s.kernel, TransferScheme::apic, 0, state.faceVelocity,
+                         state.faceVelocity);
         state.particles.v = v;
     }
     return state;
 }
 
 Vec3 angularMomentum(const State& s, const Grid& g, KernelType kernel) {
-    return particleAngularMomentum(s.particles, g,
-                                   [&](const Vec3& x) { return kernelInertia(kernel, g, x); });
+    return particleAngularMomentum(s.particles, g, [&](const Vec3& x, int a) {
+        return kernelInertia(kernel, faceGrid(g, a), x);
+    });
 }
 
 struct RotationResult {
@@ -71,7 +74,7 @@ RotationResult rotate(TransferScheme transfer, KernelType kernel) {
     const auto serial = parallel::Communicator::serial();
     const parallel::SlabDecomposition whole(g, serial);
     for (int n = 0; n < steps; ++n) {
-        advectParticles(state, s, dt, state.gridVelocity, whole, serial);
+        advectParticles(state, s, dt, state.faceVelocity, whole, serial);
         transferToGrid(state, s, whole, serial);
         applyForces(state, still, nullptr, dt);
         projectVelocity(state, s, nullptr, 1.0, dt);
@@ -121,42 +124,30 @@ State randomParticles(const Grid& g) {
 
 } // namespace
 
-TEST(Pic3dProjection, SpectralProjectionLeavesSpectralDivergenceAtRoundOff) {
+// Both projection settings are the one discrete projection of the staggered grid (D G by the
+// transforms): |D u| ~ ε |u| / dx after it, where the particle-to-grid field had |D u| ~ |u|/dx.
+TEST(Pic3dProjection, EitherProjectionLeavesTheFacesDivergenceAtRoundOff) {
     const Grid g({16, 12, 8}, Vec3::Zero(), Vec3(1, 0.75, 0.5));
-    Spectral spectral(g, FftPlanner::estimate);
-    Settings s;
-    s.projection = Projection::spectral;
-    s.transfer = TransferScheme::pic;
-    State state = randomParticles(g);
-    transferToGrid(state, s, parallel::SlabDecomposition(g, parallel::Communicator::serial()),
-                   parallel::Communicator::serial());
-    projectVelocity(state, s, &spectral, 1.0, 0.01);
-    ScalarField div(g, 1);
-    spectral.divergence(state.gridVelocity, div);
-    double maxDiv = 0, maxU = 0;
-    for (std::int64_t n = 0; n < div.size(); ++n)
-        maxDiv = std::max(maxDiv, std::abs(div.data()[n]));
-    for (std::int64_t n = 0; n < state.gridVelocity.size(); ++n)
-        maxU = std::max(maxU, std::abs(state.gridVelocity.data()[n]));
-    // |div| ~ eps |u| k_max with k_max = pi/dx.
-    EXPECT_LT(maxDiv, 1e-13 * maxU * M_PI / g.spacing(0));
-    EXPECT_GT(maxCentralDivergence(state.gridVelocity), 1e-3 * maxU); // not the discrete operator
-}
-
-TEST(Pic3dProjection, CentralDifferenceProjectionLeavesMaxDivergenceAtRoundOff) {
-    const Grid g({16, 12, 8}, Vec3::Zero(), Vec3(1, 0.75, 0.5));
-    Spectral spectral(g, FftPlanner::estimate);
-    Settings s;
-    s.projection = Projection::centralDifference;
-    s.transfer = TransferScheme::pic;
-    State state = randomParticles(g);
-    transferToGrid(state, s, parallel::SlabDecomposition(g, parallel::Communicator::serial()),
-                   parallel::Communicator::serial());
-    projectVelocity(state, s, &spectral, 1.0, 0.01);
-    double maxU = 0;
-    for (std::int64_t n = 0; n < state.gridVelocity.size(); ++n)
-        maxU = std::max(maxU, std::abs(state.gridVelocity.data()[n]));
-    EXPECT_LT(maxCentralDivergence(state.gridVelocity), 1e-13 * maxU / g.spacing(0));
+    const auto serial = parallel::Communicator::serial();
+    const parallel::SlabDecomposition whole(g, serial);
+    const pressure::PressureDomain domain(whole, serial);
+    const auto solver = pressure::makePoissonSolver(pressure::PoissonMethod::spectral, domain);
+    const pressure::FaceProjection projection(domain, *solver);
+    for (Projection p : {Projection::spectral, Projection::centralDifference}) {
+        Settings s;
+        s.projection = p;
+        s.transfer = TransferScheme::pic;
+        State state = randomParticles(g);
+        transferToGrid(state, s, whole, serial);
+        const double before = pressure::maxFaceDivergence(domain, state.faceVelocity);
+        projectVelocity(state, s, &projection, 1.0, 0.01);
+        double maxU = 0;
+        for (std::int64_t n = 0; n < state.faceVelocity.size(); ++n)
+            maxU = std::max(maxU, std::abs(state.faceVelocity.data()[n]));
+        EXPECT_GT(before, 0.1 * maxU / g.spacing(0));
+        EXPECT_LT(pressure::maxFaceDivergence(domain, state.faceVelocity),
+                  1e-13 * maxU / g.spacing(0));
+    }
 }
 
 TEST(Pic3dCourant, TimeStepFromMaxCoOnTheFastestParticle) {

@@ -32,7 +32,9 @@
 #include "io/ParticleFile.hpp"
 #include "io/Temporaries.hpp"
 #include "output/DiagnosticsCsv.hpp"
+#include "particles/FaceTransfer.hpp"
 #include "particles/Kernels.hpp"
+#include "pressure/StaggeredFields.hpp"
 #include "run/Log.hpp"
 #include "run/Main.hpp"
 #include "spectral/Spectral.hpp"
@@ -99,9 +101,22 @@ Sample sampleOf(const Case& c, const io::TimeEntry& t, Spectral* spectral,
     in.nu = c.physics().nu;
     in.particles = particles ? &*particles : nullptr;
     in.spectral = spectral;
+    const bool staggered = applicationOf(c).staggeredVelocity;
     if (particles && particles->hasAffine()) {
         const KernelType k = kernel();
-        in.inertia = [k, &g](const Vec3& x) { return kernelInertia(k, g, x); };
+        const std::array<Grid, 3> lattices =
+            staggered ? std::array<Grid, 3>{faceGrid(g, 0), faceGrid(g, 1), faceGrid(g, 2)}
+                      : std::array<Grid, 3>{g, g, g};
+        in.inertia = [k, lattices](const Vec3& x, int a) {
+            return kernelInertia(k, lattices[std::size_t(a)], x);
+        };
+    }
+    if (staggered && fields.has("Uf")) {
+        VectorField Uf(g, 3);
+        fields.read("Uf", Uf);
+        const auto serial = parallel::Communicator::serial();
+        const pressure::PressureDomain domain(parallel::SlabDecomposition(g, serial), serial);
+        in.maxDivergence = pressure::maxFaceDivergence(domain, Uf);
     }
     return {fields.meta().time, computeDiagnostics(in)};
 }
@@ -152,7 +167,9 @@ std::filesystem::path writeCsv(const Case& c, const std::vector<Sample>& samples
     const io::LiveTemporary temp(io::temporaryFor(target));
     std::filesystem::remove(temp.path());
     {
-        DiagnosticsCsv csv(temp.path(), c.grid(), withOmega);
+        DiagnosticsCsv csv(temp.path(), c.grid(), withOmega, {},
+                           applicationOf(c).staggeredVelocity ? staggeredDivergence
+                                                              : centralDivergence);
         for (const Sample& s : samples) csv.write(s.time, s.diagnostics);
         csv.flush();
     }

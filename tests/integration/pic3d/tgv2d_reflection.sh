@@ -2,9 +2,9 @@
 # pic3d's advection-reflection step (METHODS 2a, splitting = reflection) on the 2D Taylor-Green
 # vortex, quadratic kernel, 8 particles per cell, rk2. Usage: tgv2d_reflection.sh viscous | order
 #   viscous  nu = 0.01 to t = 25 at maxCo 0.5 (issue 3's case, where firstOrder keeps 0.66-0.68
-#            of the exact ratio): E/E0 within 1 % of exp(-4 nu t) at every row for APIC at 64^2
-#            and for FLIP at 128^2; FLIP at 64^2 is printed (1.2 %: its viscosity acts on the
-#            grid's smoothed copy of the particle velocities, docs/validation/pic3d.md).
+#            of the exact ratio): E/E0 within 1 % of exp(-4 nu t) at every row for APIC and
+#            FLIP at 64^2 and for FLIP at 128^2 (on the staggered grid; the cell-centred grid
+#            of the first wave left FLIP at 64^2 at 1.2 %, docs/validation/pic3d.md).
 #   order    the vortex translating with (1, 0) (setFields velocity = 1 0 0), 64^2, APIC,
 #            nu = 0.01, deltaT = 0.04, 0.02, 0.01 (Courant number about 1, 0.5, 0.25) to t = 2.
 #            The vortex's phase (its displacement, from the (1, 1) Fourier mode of U) against
@@ -53,7 +53,7 @@ from fkcsv import load_csv
 scratch, mode = sys.argv[1], sys.argv[2]
 ok = True
 if mode == "viscous":
-    for run, asserted in (("apic_64", True), ("flip_64", False), ("flip_128", True)):
+    for run, asserted in (("apic_64", True), ("flip_64", True), ("flip_128", True)):
         d = load_csv(f"{scratch}/tgv_{run}/postProcessing/diagnostics.csv")
         t, E = d["time"], d["kineticEnergy"]
         ratio = (E / E[0]) / np.exp(-4 * 0.01 * t)

@@ -19,12 +19,13 @@ h5="$dir/0.2/fields.h5"
 # h5ls -v: every dataset carries the three filters in order shuffle, deflate, Fletcher32.
 h5ls -v "$h5" > "$dir/h5ls.txt"
 grep -qE '^U +Dataset \{4/4, 6/6, 8/8, 3/3\}' "$dir/h5ls.txt" || fail "h5ls: U is not (4, 6, 8, 3)"
+grep -qE '^Uf +Dataset \{4/4, 6/6, 8/8, 3/3\}' "$dir/h5ls.txt" || fail "h5ls: Uf is not (4, 6, 8, 3)"
 grep -qE '^p +Dataset \{4/4, 6/6, 8/8\}' "$dir/h5ls.txt" || fail "h5ls: p is not (4, 6, 8)"
 for f in "Filter-0: +shuffle" "Filter-1: +deflate" "Filter-2: +fletcher32"; do
   n=$(grep -cE "$f" "$dir/h5ls.txt" || true)
-  [ "$n" -eq 2 ] || fail "h5ls: '$f' on $n of 2 datasets"
+  [ "$n" -eq 3 ] || fail "h5ls: '$f' on $n of 3 datasets"
 done
-echo "h5ls: U {4,6,8,3}, p {4,6,8}; shuffle, deflate, fletcher32 on both"
+echo "h5ls: U and Uf {4,6,8,3}, p {4,6,8}; shuffle, deflate, fletcher32 on each"
 
 # h5dump -H -B: superblock version 3 (libver v110 bounds) and the dataspaces.
 h5dump -H -B "$h5" > "$dir/h5dump.txt"

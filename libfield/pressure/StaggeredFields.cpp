@@ -1,0 +1,108 @@
+#include "pressure/StaggeredFields.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/Loop.hpp"
+#include "parallel/Halo.hpp"
+
+namespace fieldkit::pressure {
+
+double boundaryFaceVelocity(const Grid& g, int axis, int side) {
+    const FaceCondition& f = g.face(Face(2 * axis + side));
+    return f.kind == BoundaryKind::inlet ? f.velocity[axis] : 0.0;
+}
+
+namespace {
+
+bool solidCell(const PressureDomain& d, const Index3& c) {
+    return d.kind(c[0], c[1], c[2]) == CellKind::solid;
+}
+
+// The face above cell `at` along a (the next cell's lower face), by the face rules.
+double upperFace(const PressureDomain& d, const FieldView<const double>& u, const Index3& at,
+                 int a) {
+    const Grid& g = d.grid();
+    Index3 above = at;
+    above[a] += 1;
+    if (above[a] == g.cells(a) && !g.periodic(a)) return boundaryFaceVelocity(g, a, 1);
+    if (solidCell(d, above)) return 0.0;
+    return u(above[0], above[1], above[2], a);
+}
+
+// The face below cell `at` along a, by the face rules.
+double lowerFace(const PressureDomain& d, const FieldView<const double>& u, const Index3& at,
+                 int a) {
+    const Grid& g = d.grid();
+    Index3 below = at;
+    below[a] -= 1;
+    if (at[a] == 0 && !g.periodic(a)) return boundaryFaceVelocity(g, a, 0);
+    if (solidCell(d, at) || solidCell(d, below)) return 0.0;
+    return u(at[0], at[1], at[2], a);
+}
+
+} // namespace
+
+void faceDivergence(const PressureDomain& domain, const VectorField& u, ScalarField& out) {
+    const Grid& g = domain.grid();
+    const VectorField w = parallel::withGhosts(u, 1, domain.slabs(), domain.communicator());
+    const auto v = w.view();
+    auto o = out.view();
+    parallelFor(g.local(), [&](int i, int j, int k) {
+        if (!domain.fluid(i, j, k)) {
+            o(i, j, k) = 0.0;
+            return;
+        }
+        const Index3 at{i, j, k};
+        double div = 0.0;
+        for (int a = 0; a < 3; ++a)
+            if (g.cells(a) > 1)
+                div += (upperFace(domain, v, at, a) - lowerFace(domain, v, at, a)) / g.spacing(a);
+        o(i, j, k) = div;
+    });
+}
+
+double maxFaceDivergence(const PressureDomain& domain, const VectorField& u) {
+    ScalarField d(domain.grid(), 1, 0, "divU");
+    faceDivergence(domain, u, d);
+    const auto v = d.view();
+    double m = 0;
+    loopSerial(d.interior(), [&](int i, int j, int k) { m = std::max(m, std::abs(v(i, j, k))); });
+    return domain.communicator().max(m);
+}
+
+void cellsFromFaces(const PressureDomain& domain, const VectorField& faces, VectorField& cells) {
+    const Grid& g = domain.grid();
+    const VectorField w = parallel::withGhosts(faces, 1, domain.slabs(), domain.communicator());
+    const auto v = w.view();
+    auto o = cells.view();
+    parallelFor(g.local(), [&](int i, int j, int k) {
+        const Index3 at{i, j, k};
+        for (int a = 0; a < 3; ++a)
+            o(i, j, k, a) = g.cells(a) == 1
+                                ? v(i, j, k, a)
+                                : 0.5 * (lowerFace(domain, v, at, a) + upperFace(domain, v, at, a));
+    });
+}
+
+void facesFromCells(const PressureDomain& domain, const VectorField& cells, VectorField& faces) {
+    const Grid& g = domain.grid();
+    const VectorField w = parallel::withGhosts(cells, 1, domain.slabs(), domain.communicator());
+    const auto v = w.view();
+    auto o = faces.view();
+    parallelFor(g.local(), [&](int i, int j, int k) {
+        const Index3 at{i, j, k};
+        for (int a = 0; a < 3; ++a) {
+            Index3 below = at;
+            below[a] -= 1;
+            if (g.cells(a) == 1)
+                o(i, j, k, a) = v(i, j, k, a);
+            else if (at[a] == 0 && !g.periodic(a))
+                o(i, j, k, a) = boundaryFaceVelocity(g, a, 0);
+            else
+                o(i, j, k, a) = 0.5 * (v(below[0], below[1], below[2], a) + v(i, j, k, a));
+        }
+    });
+}
+
+} // namespace fieldkit::pressure
