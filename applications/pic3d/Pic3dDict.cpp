@@ -22,6 +22,17 @@ DictionarySchema pic3dDictSchema() {
     s.choice("splitting", {"firstOrder", "reflection"}, "firstOrder",
              "the step: firstOrder (METHODS 2, one projection) or reflection (METHODS 2a, "
              "advection-reflection, second order in deltaT, two projections)");
+    s.choice("pressureSolver", {"auto", "spectral", "cosine", "multigrid"}, "auto",
+             "the pressure solve (METHODS 3a): spectral on a periodic box, cosine on a closed "
+             "box full of fluid (both exact, FFTW), multigrid (hypre's PCG + PFMG) anywhere, "
+             "obstacles included; auto picks the first that applies");
+    s.optional<double>("pressureTolerance", 1e-8,
+                       "multigrid: the relative residual |b - L p| / |b| at which a solve stops",
+                       positive());
+    s.optional<int>("pressureMaxIterations", 200,
+                    "multigrid: the iterations after which a solve short of pressureTolerance "
+                    "stops the run",
+                    atLeast(1));
     s.optional<int>("diagnosticsInterval", 1,
                     "steps between rows of postProcessing/diagnostics.csv", atLeast(1));
     return s;

@@ -59,6 +59,24 @@ void ParticleSet::setAffine(std::size_t p, const Mat3& m) {
         for (int c = 0; c < 3; ++c) C[3 * r + c][p] = m(r, c);
 }
 
+void ParticleSet::reflectAtWalls(const Grid& grid) {
+    for (int a = 0; a < 3; ++a) {
+        if (grid.periodic(a)) continue;
+        const double lo = grid.origin()[a];
+        const double hi = lo + grid.length()[a];
+        const double top = std::nextafter(hi, lo); // positions lie in [lo, hi)
+        double* xa = x[a].data();
+        const std::size_t n = size();
+#pragma omp parallel for schedule(static)
+        for (std::size_t p = 0; p < n; ++p) {
+            double s = xa[p];
+            if (s >= lo && s < hi) continue;
+            s = s < lo ? 2 * lo - s : 2 * hi - s;
+            xa[p] = s < lo ? lo : s > top ? top : s;
+        }
+    }
+}
+
 void ParticleSet::wrapPeriodic(const Grid& grid) {
     for (int a = 0; a < 3; ++a) {
         if (!grid.periodic(a)) continue;

@@ -46,6 +46,9 @@ public:
 
     // Wraps every position into the box along periodic axes (used during a run only).
     void wrapPeriodic(const Grid& grid);
+    // Brings positions beyond a wall (a non-periodic axis) back into the box by reflecting them
+    // across the wall, and holds them inside it: no particle leaves through a wall.
+    void reflectAtWalls(const Grid& grid);
 
 private:
     bool affine_ = false;

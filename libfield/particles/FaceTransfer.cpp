@@ -62,40 +62,79 @@ FaceLattice faceLattice(const TransferNodes& held, const Grid& cells, int a,
     return f;
 }
 
-// Node `at` of a lattice as the field's faces: value(i, j, k) for a stored face, zero for the
-// unstored upper wall face of a's own axis, and beyond a wall the mirror image of the face
-// inside (WallSlip in the header): odd for the normal component, even (free slip) or odd about
-// the wall's velocity (no slip; the velocity lane 0 only when lane0IsVelocity) for the others.
-template <class F>
-Node2 latticeValue(const FaceLattice& f, const Grid& cells, int a, Index3 at, WallSlip slip,
-                   bool lane0IsVelocity, const F& value) {
-    for (int d = 0; d < 3; ++d) at[d] -= f.shift[d];
+// Where node `at` of a lattice lies in the field: a stored face (sign 1, offset 0), the unstored
+// upper wall face of a's own axis (wallFace), or beyond a wall the mirror image of a face inside
+// (WallSlip in the header): u_image = sign u_face + offset, odd for the normal component, even
+// (free slip) or odd about the wall's velocity (no slip) for the others, composed at corners.
+struct Mirror {
+    Index3 face;
     double sign = 1, offset = 0;
+    bool wallFace = false;
+    bool image = false; // beyond a wall
+};
+
+Mirror mirrorOf(const FaceLattice& f, const Grid& cells, int a, Index3 at, WallSlip slip) {
+    Mirror m;
+    for (int d = 0; d < 3; ++d) at[d] -= f.shift[d];
     for (int d = 0; d < 3; ++d) {
         if (!f.wall[std::size_t(d)]) continue;
         const int n = cells.cells(d);
         int t = at[d];
         if (d == a) { // faces 0..n: 0 and n on the walls, odd about them
-            if (t == n) return Node2{0.0, 0.0};
+            if (t == n) m.wallFace = true;
             if (t < 0 || t > n) {
                 t = t < 0 ? -t : 2 * n - t;
-                sign = -sign;
-                offset = -offset;
+                m.sign = -m.sign;
+                m.offset = -m.offset;
+                m.image = true;
             }
         } else if (t < 0 || t >= n) { // cells 0..n-1, mirrored about the wall face
             const int side = t < 0 ? 0 : 1;
             t = t < 0 ? -1 - t : 2 * n - 1 - t;
+            m.image = true;
             if (slip == WallSlip::noSlip) {
                 const double wall = cells.face(Face(2 * d + side)).velocity[a];
-                offset = 2 * wall - offset; // u_g = 2 u_w − u_in, composed at corners
-                sign = -sign;
+                m.offset = 2 * wall - m.offset; // u_image = 2 u_wall − u_face
+                m.sign = -m.sign;
             }
         }
         at[d] = t;
     }
-    Node2 v = sign * value(at[0], at[1], at[2]);
-    if (lane0IsVelocity) v[0] += offset;
+    m.face = at;
+    return m;
+}
+
+// Node `at` of a gather's lattice: the value of the face it is (value(i, j, k) of the field's
+// index), zero on the unstored upper wall face, the mirror image beyond a wall (the offset on
+// lane 0 only when it is a velocity).
+template <class F>
+Node2 latticeValue(const FaceLattice& f, const Grid& cells, int a, const Index3& at, WallSlip slip,
+                   bool lane0IsVelocity, const F& value) {
+    const Mirror m = mirrorOf(f, cells, a, at, slip);
+    if (m.wallFace) return Node2{0.0, 0.0};
+    Node2 v = m.sign * value(m.face[0], m.face[1], m.face[2]);
+    if (lane0IsVelocity) v[0] += m.offset;
     return v;
+}
+
+// P2G on a lattice with mirror nodes: each image node's deposit (m, m u) is added to the face
+// it mirrors as an image particle's would be, (m, sign m u + offset m), so that next to a wall
+// u = (m u)/m averages the particles and their images alike (as a periodic neighbour would).
+void foldImages(const FaceLattice& f, const Grid& cells, int a, WallSlip slip, NodeBuffer2& acc) {
+    loopSerial(f.nodes, [&](int i, int j, int k) {
+        const Index3 at{i, j, k};
+        bool beyond = false;
+        for (int d = 0; d < 3; ++d)
+            beyond = beyond || (f.wall[std::size_t(d)] &&
+                                (at[d] < f.shift[d] || at[d] >= f.shift[d] + f.span[d]));
+        if (!beyond) return;
+        const Mirror m = mirrorOf(f, cells, a, at, slip);
+        if (!m.image || m.wallFace) return;
+        const Node2 g = acc[std::size_t(f.number(i, j, k))];
+        Node2& t = acc[std::size_t(
+            f.number(m.face[0] + f.shift[0], m.face[1] + f.shift[1], m.face[2] + f.shift[2]))];
+        t += Node2{g[0], m.sign * g[1] + m.offset * g[0]};
+    });
 }
 
 // Column e of m c_{p,a} in lane 1 of a node value (lane 0, the mass, zero).
@@ -130,7 +169,7 @@ void accumulateComponent(const ParticleSet& p, KernelType kernel, bool withAffin
 }
 
 void transferToFaces(const ParticleSet& p, KernelType kernel, bool withAffine, bool asVelocity,
-                     VectorField& faceMass, VectorField& faceVector) {
+                     VectorField& faceMass, VectorField& faceVector, WallSlip slip) {
     if (withAffine && !p.hasAffine())
         throw std::invalid_argument("particleToFaces: withAffine needs particles carrying C_p");
     const TransferNodes held = transferNodes(faceVector, 3, "particleToFaces: momentum");
@@ -144,11 +183,13 @@ void transferToFaces(const ParticleSet& p, KernelType kernel, bool withAffine, b
     auto m = faceMass.view();
     auto u = faceVector.view();
     for (int a = 0; a < 3; ++a) {
-        const FaceLattice f = faceLattice(held, cells, a, outside);
+        const FaceLattice f = faceLattice(held, cells, a, outside, true);
         NodeBuffer2 acc = makeNodeBuffer<2>(cells, f.nodes, [](int, int, int, Node2&) {});
         accumulateComponent(p, kernel, withAffine, f, a, acc);
+        if (f.wall[0] || f.wall[1] || f.wall[2]) foldImages(f, cells, a, slip, acc);
         parallelFor(held.nodes, [&](int i, int j, int k) {
-            const Node2& n = acc[std::size_t(f.number(i, j, k))];
+            const Node2& n =
+                acc[std::size_t(f.number(i + f.shift[0], j + f.shift[1], k + f.shift[2]))];
             m(i, j, k, a) = n[0];
             u(i, j, k, a) = !asVelocity ? n[1] : n[0] > 0.0 ? n[1] / n[0] : 0.0;
         });
@@ -242,16 +283,16 @@ Grid faceGrid(const Grid& cells, int axis) {
 }
 
 void particleToFacesMomentum(const ParticleSet& p, KernelType kernel, bool withAffine,
-                             VectorField& faceMass, VectorField& faceMomentum) {
-    transferToFaces(p, kernel, withAffine, false, faceMass, faceMomentum);
+                             VectorField& faceMass, VectorField& faceMomentum, WallSlip slip) {
+    transferToFaces(p, kernel, withAffine, false, faceMass, faceMomentum, slip);
 }
 
 void particleToFaces(const ParticleSet& p, KernelType kernel, bool withAffine,
-                     VectorField& faceMass, VectorField& faceVelocity) {
+                     VectorField& faceMass, VectorField& faceVelocity, WallSlip slip) {
     if (transferNodes(faceVelocity, 3, "particleToFaces: velocity").window)
         throw std::invalid_argument("particleToFaces on a slab: use particleToFacesMomentum, "
                                     "parallel::addGhostsToOwners, then velocityFromMomentum");
-    transferToFaces(p, kernel, withAffine, true, faceMass, faceVelocity);
+    transferToFaces(p, kernel, withAffine, true, faceMass, faceVelocity, slip);
 }
 
 void faceVelocityFromMomentum(const VectorField& faceMass, const VectorField& faceMomentum,

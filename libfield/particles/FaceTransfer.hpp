@@ -10,7 +10,7 @@
 // node count on a periodic axis; on a wall axis the last face (i_a = n_a, the upper wall) is not
 // stored: the transfers hold it as a node whose value is the wall's normal velocity, zero (its
 // deposit is dropped), so that both walls are treated alike: the wall's face a node, the faces
-// beyond it dropped in P2G and mirrored in the gathers (WallSlip below). Slabs (-parallel, z): as
+// beyond it mirror images (WallSlip below). Slabs (-parallel, z): as
 // for the cell fields (particles/Transfer.hpp), the faces of a slab's cells and its ghost planes.
 //
 // What holds, as for the cell-centred transfers: P2G conserves mass per component and linear
@@ -34,26 +34,29 @@ Vec3 facePosition(const Grid& g, int axis, int i, int j, int k);
 // e.g. for kernelInertia of a row of C_p.
 Grid faceGrid(const Grid& cells, int axis);
 
+// Walls as mirrors: beyond a wall the transfers see the mirror image of the faces inside, so
+// that a footprint near a wall is whole. The normal component is odd about the wall (no
+// penetration; the wall face itself is 0); the tangential components are even (free slip, an
+// inviscid wall) or odd about the wall's velocity (no slip: u_image = 2 u_wall − u_inside, a
+// movingWall's velocity, 0 for a wall). Gathers (G2P, interpolation, advection) read the
+// images; P2G adds each deposit beyond a wall to the face it mirrors as an image particle's
+// (m, m u_image), so next to a wall u = (m u)/m averages particles and images alike.
+enum class WallSlip { free, noSlip };
+
 // m_{i,a} = Σ_p w^a_ip m_p and (m u)_{i,a} = Σ_p w^a_ip m_p (v_{p,a} + c_{p,a}·(x^a_i − x_p)),
 // the affine term only when withAffine. Both face fields (3 components each) are overwritten.
 void particleToFacesMomentum(const ParticleSet& p, KernelType kernel, bool withAffine,
-                             VectorField& faceMass, VectorField& faceMomentum);
+                             VectorField& faceMass, VectorField& faceMomentum,
+                             WallSlip slip = WallSlip::free);
 // As particleToFacesMomentum, then u_{i,a} = (m u)_{i,a} / m_{i,a} where m_{i,a} > 0, else 0.
 void particleToFaces(const ParticleSet& p, KernelType kernel, bool withAffine,
-                     VectorField& faceMass, VectorField& faceVelocity);
+                     VectorField& faceMass, VectorField& faceVelocity,
+                     WallSlip slip = WallSlip::free);
 
 // u_{i,a} = (m u)_{i,a} / m_{i,a} where m_{i,a} > 0, else 0, on the owned faces (a slab's,
 // after parallel::addGhostsToOwners). velocity may be the momentum field itself.
 void faceVelocityFromMomentum(const VectorField& faceMass, const VectorField& faceMomentum,
                               VectorField& faceVelocity);
-
-// What the faces beyond a wall hold in a gather (G2P, interpolation, advection): mirror images
-// of the faces inside, so that a footprint near a wall sums to one. The normal component is odd
-// about the wall (no penetration; the wall face itself is 0); the tangential components are
-// even (free slip, an inviscid wall) or odd about the wall's velocity (no slip:
-// u_ghost = 2 u_wall − u_inside, a movingWall's velocity, 0 for a wall). P2G drops the entries
-// beyond a wall instead: u = (m u)/m does not need them.
-enum class WallSlip { free, noSlip };
 
 // Grid to particle per component, the schemes of gridToParticle (particles/Transfer.hpp) with
 // the face lattices: v_{p,a} = Σ_i w^a_ip u_{i,a} (pic, apic), the FLIP increment, the blend;

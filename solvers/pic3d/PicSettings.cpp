@@ -29,9 +29,21 @@ Settings readSettings(const Case& c) {
         throw d.error("splitting", "firstOrder with projection = none (reflection reflects "
                                    "across the projection)");
     s.diagnosticsInterval = d.get<int>("diagnosticsInterval");
-    if (s.projection != Projection::none && !c.grid().fullyPeriodic())
-        throw d.error("projection",
-                      "none on a box with walls (the FFT projection needs every face periodic)");
+    const std::string solver = d.get<std::string>("pressureSolver");
+    if (solver == "spectral") s.pressureSolver = pressure::PoissonMethod::spectral;
+    if (solver == "cosine") s.pressureSolver = pressure::PoissonMethod::cosine;
+    if (solver == "multigrid") s.pressureSolver = pressure::PoissonMethod::multigrid;
+    s.pressureControls.tolerance = d.get<double>("pressureTolerance");
+    s.pressureControls.maxIterations = d.get<int>("pressureMaxIterations");
+    s.wallSlip = c.physics().nu > 0 ? WallSlip::noSlip : WallSlip::free;
+    // Inlets and outlets need particles seeded and removed at the faces (not yet built).
+    for (int f = 0; f < 6; ++f) {
+        const BoundaryKind kind = c.grid().face(Face(f)).kind;
+        if (kind == BoundaryKind::inlet || kind == BoundaryKind::outlet)
+            throw c.meshDict().error(std::string("boundary.") + faceNames[std::size_t(f)],
+                                     "periodic, wall or movingWall for pic3d (inlets and "
+                                     "outlets are not yet supported by pic3d; lbm3d takes them)");
+    }
     return s;
 }
 

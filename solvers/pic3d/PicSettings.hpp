@@ -1,12 +1,15 @@
 #pragma once
 // system/pic3dDict: the transfer scheme, kernel, seeding, advection and projection of pic3d.
 #include <cstdint>
+#include <optional>
 
 #include "applications/pic3d/Pic3dCase.hpp"
 #include "case/Case.hpp"
+#include "particles/FaceTransfer.hpp"
 #include "particles/Interpolation.hpp"
 #include "particles/Kernels.hpp"
 #include "particles/Transfer.hpp"
+#include "pressure/PoissonSolver.hpp"
 
 namespace fieldkit::pic3d {
 
@@ -24,6 +27,12 @@ struct Settings {
     Projection projection = Projection::spectral;
     Splitting splitting = Splitting::firstOrder;
     int diagnosticsInterval = 1;
+    // The pressure solve (METHODS §3a): none for automaticMethod's choice; multigrid's
+    // stopping rule.
+    std::optional<pressure::PoissonMethod> pressureSolver;
+    pressure::SolverControls pressureControls;
+    // What the faces beyond a wall hold: no slip with viscosity, free slip without.
+    WallSlip wallSlip = WallSlip::free;
 };
 
 Settings readSettings(const Case& c);

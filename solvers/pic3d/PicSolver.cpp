@@ -22,7 +22,8 @@ std::unique_ptr<Spectral> makeSpectral(const Case& c, const parallel::SlabDecomp
     if (c.physics().nu > 0)
         throw InputError(
             (c.dir() / "constant/physicalProperties").string() +
-            ": key 'nu': expected 0 on a box with walls (viscosity is the spectral factor)");
+            ": key 'nu': expected 0 on a box with walls (pic3d's viscosity is the spectral "
+            "factor of a periodic box; with walls it is not yet built: the walls are free-slip)");
     return nullptr;
 }
 
@@ -35,7 +36,12 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
       s_(slabs_.localGrid(), comm_.isParallel() ? transferGhostPlanes : 0) {
     const Grid& grid = c.grid();
     if (settings_.projection != Projection::none) {
-        poisson_ = pressure::makePoissonSolver(pressure::automaticMethod(domain_), domain_);
+        const pressure::PoissonMethod method =
+            settings_.pressureSolver.value_or(pressure::automaticMethod(domain_));
+        if (const auto why = pressure::cannotApply(method, domain_))
+            throw c.read(pic3dDictSchema(), true)
+                .error("pressureSolver", "a solver that applies to this case: " + *why);
+        poisson_ = pressure::makePoissonSolver(method, domain_, settings_.pressureControls);
         projection_ = std::make_unique<pressure::FaceProjection>(domain_, *poisson_);
     }
     const Start start = readStartTime(c, settings_, run.start(), s_, domain_);
@@ -49,7 +55,30 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
              (settings_.splitting == Splitting::reflection
                   ? "; advection-reflection (METHODS 2a, two projections per step)"
                   : ""));
-    if (c.physics().g.squaredNorm() > 0 && settings_.projection != Projection::none)
+    if (poisson_) {
+        const bool multigrid = poisson_->method() == pressure::PoissonMethod::multigrid;
+        std::ostringstream o;
+        o << "Pressure: " << pressure::toString(poisson_->method());
+        if (multigrid)
+            o << " (hypre PCG + PFMG to relative residual " << settings_.pressureControls.tolerance
+              << ", at most " << settings_.pressureControls.maxIterations
+              << " iterations; each step's in postProcessing/solverInfo.csv)";
+        else
+            o << " (direct, FFTW)";
+        if (!grid.fullyPeriodic()) o << "; walls free-slip (nu = 0)";
+        log.info(o.str());
+        // OpenFOAM's solverInfo: the solve of every step, one row each.
+        if (multigrid && comm_.isRoot())
+            solverInfo_ = std::make_unique<io::CsvWriter>(
+                c.postProcessing() / "solverInfo.csv",
+                std::vector<std::string>{"time", "pressureIterations", "pressureResidual"},
+                std::vector<std::string>{
+                    "the multigrid pressure solve of each step (with splitting = reflection "
+                    "the one of its two solves with more iterations): iterations and final "
+                    "relative residual |b - L p| / |b|"});
+    }
+    if (c.physics().g.squaredNorm() > 0 && settings_.projection != Projection::none &&
+        grid.fullyPeriodic())
         log.info("Note: on the periodic box the body force g only accelerates the mean flow "
                  "(METHODS 3)");
     if (!c.control().maxCo) {
@@ -78,6 +107,7 @@ std::optional<double> PicSolver::maxDeltaT() {
 }
 
 void PicSolver::step(double dt) {
+    pressure_.reset();
     courant_ = courantNumber(s_, case_.grid(), dt, comm_);
     // On slabs the ghost planes serve a Courant number up to 1 (advectionGhostPlanes).
     if (comm_.isParallel() && courant_ > 1)
@@ -90,17 +120,36 @@ void PicSolver::step(double dt) {
         stepWithReflection(dt);
     else
         stepFirstOrder(dt);
+    if (solverInfo_ && pressure_)
+        solverInfo_->writeRow({run_.clock().time() + dt, double(pressure_->iterations),
+                               *pressure_->relativeResidual});
 }
 
 // METHODS §2, in the order of the notes.
+// Keeps the step's pressure solve for the log (the largest iteration count of its solves) and
+// stops the run at one that did not reach the tolerance.
+void PicSolver::checkPressure(const pressure::PoissonReport& report) {
+    if (!report.relativeResidual) return; // a direct solve, or no projection
+    if (!pressure_ || report.iterations >= pressure_->iterations) pressure_ = report;
+    if (report.converged) return;
+    std::ostringstream o;
+    o << "step " << run_.clock().step() + 1 << ": the multigrid pressure solve stopped at "
+      << "relative residual " << *report.relativeResidual << " after " << report.iterations
+      << " iterations, short of pressureTolerance = " << settings_.pressureControls.tolerance
+      << "; raise pressureMaxIterations or pressureTolerance in system/pic3dDict, or reduce "
+         "deltaT or maxCo";
+    throw RunError(o.str());
+}
+
 void PicSolver::stepFirstOrder(double dt) {
     const PhysicalProperties& physics = case_.physics();
     StageTimes& t = stages();
     t.time("advect", [&] { advectParticles(s_, settings_, dt, s_.faceVelocity, slabs_, comm_); });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), dt); });
-    t.time("projection",
-           [&] { projectVelocity(s_, settings_, projection_.get(), physics.rho, dt); });
+    t.time("projection", [&] {
+        checkPressure(projectVelocity(s_, settings_, projection_.get(), physics.rho, dt));
+    });
     t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
 }
 
@@ -119,14 +168,16 @@ void PicSolver::stepWithReflection(double dt) {
         applyForces(s_, physics, spectral_.get(), half);
         keepUnprojectedVelocity(s_);
     });
-    t.time("projection",
-           [&] { projectVelocity(s_, settings_, projection_.get(), physics.rho, half); });
+    t.time("projection", [&] {
+        checkPressure(projectVelocity(s_, settings_, projection_.get(), physics.rho, half));
+    });
     t.time("reflection", [&] { reflectToParticles(s_, settings_, slabs_, comm_); });
     t.time("advect", [&] { advectSecondHalf(s_, settings_, half, slabs_, comm_); });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), half); });
-    t.time("projection",
-           [&] { projectVelocity(s_, settings_, projection_.get(), physics.rho, half); });
+    t.time("projection", [&] {
+        checkPressure(projectVelocity(s_, settings_, projection_.get(), physics.rho, half));
+    });
     t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
 }
 
@@ -173,6 +224,7 @@ void PicSolver::sample() {
 
 void PicSolver::flush() {
     if (csv_) csv_->flush();
+    if (solverInfo_) solverInfo_->flush();
 }
 
 void PicSolver::updateFields() {
@@ -188,6 +240,9 @@ std::string PicSolver::summary(double dt) const {
     std::ostringstream o;
     o << "deltaT = " << dt << "  Courant max = " << courant_
       << "  kineticEnergy = " << d_.kineticEnergy << "  maxDivergence = " << d_.maxDivergence;
+    if (pressure_)
+        o << "  pressure: " << pressure_->iterations << " iterations, residual "
+          << *pressure_->relativeResidual;
     return o.str();
 }
 

@@ -10,6 +10,7 @@
 #include "case/Case.hpp"
 #include "diagnostics/Diagnostics.hpp"
 #include "diagnostics/EnergyRate.hpp"
+#include "io/Csv.hpp"
 #include "output/DiagnosticsCsv.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "pressure/FaceProjection.hpp"
@@ -40,6 +41,7 @@ public:
 
 private:
     void stepFirstOrder(double dt);
+    void checkPressure(const pressure::PoissonReport& report);
     void stepWithReflection(double dt);
     Diagnostics diagnostics() const;
     void writeRow(const Diagnostics& row);
@@ -58,7 +60,9 @@ private:
     EnergyRate energyRate_;               // −dE/dt from the rows so far (METHODS §6)
     Diagnostics d_;                       // the last row
     double initialEnergy_ = 0;
-    double courant_ = 0; // of the last step
+    double courant_ = 0;                              // of the last step
+    std::optional<pressure::PoissonReport> pressure_; // the last step's multigrid solve
+    std::unique_ptr<io::CsvWriter> solverInfo_;       // rank 0's, with multigrid: a row a step
 };
 
 } // namespace fieldkit::pic3d

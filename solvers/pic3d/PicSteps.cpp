@@ -13,11 +13,14 @@ namespace fieldkit::pic3d {
 void advectParticles(State& s, const Settings& settings, double dt, const VectorField& through,
                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm) {
     if (!comm.isParallel() || settings.advection == AdvectionScheme::forwardEuler) {
-        advectThroughFaces(s.particles, settings.advection, dt, through, settings.kernel);
+        advectThroughFaces(s.particles, settings.advection, dt, through, settings.kernel,
+                           settings.wallSlip);
     } else {
         const VectorField u = parallel::withGhosts(through, advectionGhostPlanes, slabs, comm);
-        advectThroughFaces(s.particles, settings.advection, dt, u, settings.kernel);
+        advectThroughFaces(s.particles, settings.advection, dt, u, settings.kernel,
+                           settings.wallSlip);
     }
+    s.particles.reflectAtWalls(through.grid());
     if (comm.isParallel()) parallel::migrateParticles(s.particles, slabs, comm); // wrapped above
 }
 
@@ -25,12 +28,14 @@ void transferToGrid(State& s, const Settings& settings, const parallel::SlabDeco
                     const parallel::Communicator& comm) {
     const bool affine = settings.transfer == TransferScheme::apic;
     if (!comm.isParallel()) {
-        particleToFaces(s.particles, settings.kernel, affine, s.faceMass, s.faceVelocity);
+        particleToFaces(s.particles, settings.kernel, affine, s.faceMass, s.faceVelocity,
+                        settings.wallSlip);
         std::copy(s.faceVelocity.data(), s.faceVelocity.data() + s.faceVelocity.size(),
                   s.faceVelocityOld.data());
         return;
     }
-    particleToFacesMomentum(s.particles, settings.kernel, affine, s.faceMass, s.faceVelocity);
+    particleToFacesMomentum(s.particles, settings.kernel, affine, s.faceMass, s.faceVelocity,
+                            settings.wallSlip);
     parallel::addGhostsToOwners(s.faceMass, slabs, comm);
     parallel::addGhostsToOwners(s.faceVelocity, slabs, comm);
     faceVelocityFromMomentum(s.faceMass, s.faceVelocity, s.faceVelocity);
@@ -54,10 +59,11 @@ void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral
     if (physics.nu > 0) spectral->diffuse(s.faceVelocity, physics.nu, dt);
 }
 
-void projectVelocity(State& s, const Settings& settings, const pressure::FaceProjection* projection,
-                     double rho, double dt) {
-    if (settings.projection == Projection::none) return;
-    projection->project(s.faceVelocity, s.pressure, rho, dt);
+pressure::PoissonReport projectVelocity(State& s, const Settings& settings,
+                                        const pressure::FaceProjection* projection, double rho,
+                                        double dt) {
+    if (settings.projection == Projection::none) return {};
+    return projection->project(s.faceVelocity, s.pressure, rho, dt);
 }
 
 void transferToParticles(State& s, const Settings& settings,
@@ -65,7 +71,7 @@ void transferToParticles(State& s, const Settings& settings,
                          const parallel::Communicator& comm) {
     parallel::fillGhosts(s.faceVelocity, slabs, comm);
     facesToParticles(s.particles, settings.kernel, settings.transfer, settings.flipRatio,
-                     s.faceVelocity, s.faceVelocityOld);
+                     s.faceVelocity, s.faceVelocityOld, settings.wallSlip);
 }
 
 namespace {
@@ -103,7 +109,7 @@ void reflectToParticles(State& s, const Settings& settings,
     twiceMinus(s.faceVelocity, s.unprojectedVelocity, reflected);
     parallel::fillGhosts(reflected, slabs, comm);
     facesToParticles(s.particles, settings.kernel, settings.transfer, settings.flipRatio, reflected,
-                     s.faceVelocityOld);
+                     s.faceVelocityOld, settings.wallSlip);
 }
 
 void advectSecondHalf(State& s, const Settings& settings, double dt,
@@ -117,7 +123,7 @@ void advectSecondHalf(State& s, const Settings& settings, double dt,
     }
     parallel::fillGhosts(s.faceVelocity, slabs, comm);
     std::array<std::vector<double>, 3> half;
-    interpolateFaces(s.faceVelocity, settings.kernel, s.particles.x, half);
+    interpolateFaces(s.faceVelocity, settings.kernel, s.particles.x, half, settings.wallSlip);
     ParticleSet& p = s.particles;
     const std::size_t n = p.size();
     for (int c = 0; c < 3; ++c) {
@@ -128,6 +134,7 @@ void advectSecondHalf(State& s, const Settings& settings, double dt,
         for (std::size_t q = 0; q < n; ++q) x[q] += dt * (2 * uh[q] - v0[q]);
     }
     p.wrapPeriodic(s.faceVelocity.grid());
+    p.reflectAtWalls(s.faceVelocity.grid());
     if (comm.isParallel()) parallel::migrateParticles(p, slabs, comm);
 }
 

@@ -40,8 +40,9 @@ void transferToGrid(State& s, const Settings& settings, const parallel::SlabDeco
 void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt);
 // 4. u <- u − (dt/rho) G p with D u = 0 (pressure/FaceProjection.hpp), and the pressure p
 //    (projection may be null with projection = none).
-void projectVelocity(State& s, const Settings& settings, const pressure::FaceProjection* projection,
-                     double rho, double dt);
+pressure::PoissonReport projectVelocity(State& s, const Settings& settings,
+                                        const pressure::FaceProjection* projection, double rho,
+                                        double dt);
 // 5. v_p (and C_p) from the faces; on slabs the ghost planes of u filled from their owners
 //    first.
 void transferToParticles(State& s, const Settings& settings,

@@ -1,6 +1,7 @@
-// pic3d: hybrid particle-grid fluid on a periodic box (METHODS.md sections 1-3).
-// Each step: advect the particles, particles to grid, body force and viscosity, pressure
-// projection by FFT, grid to particles (PIC, FLIP, their blend or APIC).
+// pic3d: hybrid particle-grid fluid on the staggered grid of a periodic box or a closed one
+// (METHODS.md sections 1-3a). Each step: advect the particles, particles to the faces, body
+// force and viscosity, pressure projection (FFT, cosine transforms or multigrid), faces to
+// particles (PIC, FLIP, their blend or APIC).
 // With -parallel under mpirun each rank steps its z slab and the particles in it, which migrate
 // between the ranks after each advection (docs/SCALING.md).
 #include "PicSettings.hpp"
@@ -18,20 +19,20 @@ namespace {
 Application pic3dApplication() {
     Application app = caseApplication(
         "pic3d",
-        "PIC, FLIP, PIC/FLIP blend and APIC fluid with FFT pressure projection on a periodic box.");
+        "PIC, FLIP, PIC/FLIP blend and APIC fluid on the staggered grid, projected by FFT on a "
+        "periodic box and by cosine transforms or multigrid in a box with walls.");
     app.dictionaries.push_back(pic3dDictSchema());
     app.acceptsParallel = true;
     return app;
 }
 
-// -parallel needs the distributed FFT, so every face periodic; with walls pic3d runs only with
-// projection = none (PicSettings.cpp), serially.
+// -parallel: every face periodic (the walls' mirror planes across slabs and the diagnostics'
+// curl with walls are not yet built on slabs).
 void requirePeriodicForParallel(const Case& c) {
     if (!c.grid().fullyPeriodic())
         throw InputError((c.dir() / "system/meshDict").string() +
-                         ": expected every face periodic with -parallel (pic3d's parallel run "
-                         "projects by the distributed FFT; a box with walls runs serially with "
-                         "projection = none)");
+                         ": expected every face periodic with -parallel (a box with walls runs "
+                         "serially in pic3d for now)");
 }
 
 // The solver's own settings from the case (bad input stops here, before the log), then the

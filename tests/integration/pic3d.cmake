@@ -7,3 +7,4 @@ fieldkit_integration_test(pic3d_taylor_green_viscous_decay pic3d/tgv2d.sh ARGS v
 fieldkit_integration_test(pic3d_taylor_green_inviscid_ordering pic3d/tgv2d.sh ARGS inviscid)
 fieldkit_integration_test(pic3d_reflection_taylor_green_within_one_percent pic3d/tgv2d_reflection.sh ARGS viscous)
 fieldkit_integration_test(pic3d_reflection_second_order_translating_vortex pic3d/tgv2d_reflection.sh ARGS order)
+fieldkit_integration_test(pic3d_closed_box_free_slip pic3d/closed_box.sh)
