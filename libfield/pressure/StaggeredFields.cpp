@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/Loop.hpp"
 #include "parallel/Halo.hpp"
@@ -101,6 +102,52 @@ void facesFromCells(const PressureDomain& domain, const VectorField& cells, Vect
                 o(i, j, k, a) = boundaryFaceVelocity(g, a, 0);
             else
                 o(i, j, k, a) = 0.5 * (v(below[0], below[1], below[2], a) + v(i, j, k, a));
+        }
+    });
+}
+
+double explicitViscousLimit(const Grid& g, double nu) {
+    double sum = 0;
+    for (int a = 0; a < 3; ++a)
+        if (g.cells(a) > 1) sum += 1.0 / (g.spacing(a) * g.spacing(a));
+    return sum > 0 && nu > 0 ? 1.0 / (2 * nu * sum) : std::numeric_limits<double>::infinity();
+}
+
+void diffuseExplicitly(const PressureDomain& domain, VectorField& u, double nu, double dt) {
+    const Grid& g = domain.grid();
+    const VectorField w = parallel::withGhosts(u, 1, domain.slabs(), domain.communicator());
+    const auto v = w.view();
+    auto o = u.view();
+    // Component a's neighbour of face `at` along d (side −1 or +1), mirrored beyond a wall.
+    const auto neighbour = [&](const Index3& at, int a, int d, int side) {
+        Index3 nb = at;
+        nb[d] += side;
+        const int n = g.cells(d);
+        if (g.periodic(d)) return v(nb[0], nb[1], nb[2], a); // the ghost layer wraps
+        if (d == a) {
+            if (nb[d] == n) return 0.0; // the upper wall face
+            if (nb[d] < 0) {            // beyond the lower wall face: odd about it
+                nb[d] = -nb[d];
+                return -v(nb[0], nb[1], nb[2], a);
+            }
+            return v(nb[0], nb[1], nb[2], a);
+        }
+        if (nb[d] >= 0 && nb[d] < n) return v(nb[0], nb[1], nb[2], a);
+        const double wall = g.face(Face(2 * d + (side > 0 ? 1 : 0))).velocity[a];
+        return 2 * wall - v(at[0], at[1], at[2], a); // no slip: odd about the wall's velocity
+    };
+    parallelFor(g.local(), [&](int i, int j, int k) {
+        const Index3 at{i, j, k};
+        for (int a = 0; a < 3; ++a) {
+            if (!g.periodic(a) && at[a] == 0) continue; // the lower wall face
+            const double here = v(i, j, k, a);
+            double lap = 0;
+            for (int d = 0; d < 3; ++d) {
+                if (g.cells(d) == 1) continue;
+                lap += (neighbour(at, a, d, -1) + neighbour(at, a, d, 1) - 2 * here) /
+                       (g.spacing(d) * g.spacing(d));
+            }
+            o(i, j, k, a) = here + nu * dt * lap;
         }
     });
 }

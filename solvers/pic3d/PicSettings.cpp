@@ -1,6 +1,7 @@
 #include "PicSettings.hpp"
 
 #include "particles/Seeding.hpp"
+#include "pressure/StaggeredFields.hpp"
 
 namespace fieldkit::pic3d {
 
@@ -36,6 +37,16 @@ Settings readSettings(const Case& c) {
     s.pressureControls.tolerance = d.get<double>("pressureTolerance");
     s.pressureControls.maxIterations = d.get<int>("pressureMaxIterations");
     s.wallSlip = c.physics().nu > 0 ? WallSlip::noSlip : WallSlip::free;
+    if (!c.grid().fullyPeriodic() && c.physics().nu > 0) {
+        // The explicit viscous step with walls (pressure/StaggeredFields.hpp), checked before
+        // anything is read or written.
+        s.viscousLimit = pressure::explicitViscousLimit(c.grid(), c.physics().nu);
+        if (!c.control().maxCo && c.control().deltaT > *s.viscousLimit)
+            throw c.controlDict().error(
+                "deltaT", "a step within the explicit viscous limit dx^2 / (2 d nu) = " +
+                              std::to_string(*s.viscousLimit) +
+                              " (pic3d's viscosity with walls is explicit)");
+    }
     // Inlets and outlets need particles seeded and removed at the faces (not yet built).
     for (int f = 0; f < 6; ++f) {
         const BoundaryKind kind = c.grid().face(Face(f)).kind;

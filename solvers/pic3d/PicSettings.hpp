@@ -33,6 +33,8 @@ struct Settings {
     pressure::SolverControls pressureControls;
     // What the faces beyond a wall hold: no slip with viscosity, free slip without.
     WallSlip wallSlip = WallSlip::free;
+    // With walls and nu > 0 the explicit viscous step's stability limit on deltaT.
+    std::optional<double> viscousLimit;
 };
 
 Settings readSettings(const Case& c);

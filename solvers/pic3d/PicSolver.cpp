@@ -19,11 +19,6 @@ std::unique_ptr<Spectral> makeSpectral(const Case& c, const parallel::SlabDecomp
     const FftPlanner planner = c.fftwMeasure() ? FftPlanner::measure : FftPlanner::estimate;
     if (c.grid().fullyPeriodic())
         return std::make_unique<Spectral>(slabs, comm, planner, c.fftwWisdomFile());
-    if (c.physics().nu > 0)
-        throw InputError(
-            (c.dir() / "constant/physicalProperties").string() +
-            ": key 'nu': expected 0 on a box with walls (pic3d's viscosity is the spectral "
-            "factor of a periodic box; with walls it is not yet built: the walls are free-slip)");
     return nullptr;
 }
 
@@ -65,7 +60,8 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
               << " iterations; each step's in postProcessing/solverInfo.csv)";
         else
             o << " (direct, FFTW)";
-        if (!grid.fullyPeriodic()) o << "; walls free-slip (nu = 0)";
+        if (!grid.fullyPeriodic())
+            o << (c.physics().nu > 0 ? "; walls no-slip" : "; walls free-slip (nu = 0)");
         log.info(o.str());
         // OpenFOAM's solverInfo: the solve of every step, one row each.
         if (multigrid && comm_.isRoot())
@@ -81,6 +77,10 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
         grid.fullyPeriodic())
         log.info("Note: on the periodic box the body force g only accelerates the mean flow "
                  "(METHODS 3)");
+    if (settings_.viscousLimit)
+        log.info("Viscosity: explicit with walls (no slip; lids move), deltaT <= " +
+                 std::to_string(*settings_.viscousLimit) +
+                 (c.control().maxCo ? ", with maxCo's" : ""));
     if (!c.control().maxCo) {
         const double co = courantNumber(s_, grid, c.control().deltaT, comm_);
         if (co > 1)
@@ -103,7 +103,11 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
 }
 
 std::optional<double> PicSolver::maxDeltaT() {
-    return courantDeltaT(s_, case_.grid(), case_.control().maxCo, comm_);
+    const std::optional<double> courant =
+        courantDeltaT(s_, case_.grid(), case_.control().maxCo, comm_);
+    if (settings_.viscousLimit && case_.control().maxCo)
+        return courant ? std::min(*courant, *settings_.viscousLimit) : *settings_.viscousLimit;
+    return courant;
 }
 
 void PicSolver::step(double dt) {
@@ -146,7 +150,7 @@ void PicSolver::stepFirstOrder(double dt) {
     StageTimes& t = stages();
     t.time("advect", [&] { advectParticles(s_, settings_, dt, s_.faceVelocity, slabs_, comm_); });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
-    t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), dt); });
+    t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), &domain_, dt); });
     t.time("projection", [&] {
         checkPressure(projectVelocity(s_, settings_, projection_.get(), physics.rho, dt));
     });
@@ -165,7 +169,7 @@ void PicSolver::stepWithReflection(double dt) {
     });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] {
-        applyForces(s_, physics, spectral_.get(), half);
+        applyForces(s_, physics, spectral_.get(), &domain_, half);
         keepUnprojectedVelocity(s_);
     });
     t.time("projection", [&] {
@@ -174,7 +178,7 @@ void PicSolver::stepWithReflection(double dt) {
     t.time("reflection", [&] { reflectToParticles(s_, settings_, slabs_, comm_); });
     t.time("advect", [&] { advectSecondHalf(s_, settings_, half, slabs_, comm_); });
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
-    t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), half); });
+    t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), &domain_, half); });
     t.time("projection", [&] {
         checkPressure(projectVelocity(s_, settings_, projection_.get(), physics.rho, half));
     });

@@ -7,6 +7,7 @@
 #include "parallel/Halo.hpp"
 #include "parallel/ParticleMigration.hpp"
 #include "particles/FaceTransfer.hpp"
+#include "pressure/StaggeredFields.hpp"
 
 namespace fieldkit::pic3d {
 
@@ -46,7 +47,8 @@ void transferToGrid(State& s, const Settings& settings, const parallel::SlabDeco
               s.faceVelocityOld.data());
 }
 
-void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt) {
+void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral,
+                 const pressure::PressureDomain* walls, double dt) {
     if (physics.g.squaredNorm() > 0) {
         auto v = s.faceVelocity.view();
         const auto m = s.faceMass.view();
@@ -56,7 +58,12 @@ void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral
                 if (m(i, j, k, c) > 0) v(i, j, k, c) += dv[c];
         });
     }
-    if (physics.nu > 0) spectral->diffuse(s.faceVelocity, physics.nu, dt);
+    if (physics.nu > 0) {
+        if (spectral)
+            spectral->diffuse(s.faceVelocity, physics.nu, dt);
+        else
+            pressure::diffuseExplicitly(*walls, s.faceVelocity, physics.nu, dt);
+    }
 }
 
 pressure::PoissonReport projectVelocity(State& s, const Settings& settings,

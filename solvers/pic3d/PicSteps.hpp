@@ -35,9 +35,11 @@ void advectParticles(State& s, const Settings& settings, double dt, const Vector
 //    are added into the faces they image (parallel::addGhostsToOwners), then u = (mu) / m.
 void transferToGrid(State& s, const Settings& settings, const parallel::SlabDecomposition& slabs,
                     const parallel::Communicator& comm);
-// 3. u_{i,a} += g_a dt where m_{i,a} > 0, and the exact viscous factor exp(-nu k^2 dt) on each
-//    component (spectral may be null when nu = 0: a box with walls).
-void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral, double dt);
+// 3. u_{i,a} += g_a dt where m_{i,a} > 0, and the viscous step: on a periodic box (spectral
+//    given) the exact factor exp(-nu k^2 dt) on each component, in a box with walls the explicit
+//    step of pressure/StaggeredFields.hpp on `walls`' grid (no-slip walls and lids).
+void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral,
+                 const pressure::PressureDomain* walls, double dt);
 // 4. u <- u − (dt/rho) G p with D u = 0 (pressure/FaceProjection.hpp), and the pressure p
 //    (projection may be null with projection = none).
 pressure::PoissonReport projectVelocity(State& s, const Settings& settings,

@@ -8,3 +8,5 @@ fieldkit_integration_test(pic3d_taylor_green_inviscid_ordering pic3d/tgv2d.sh AR
 fieldkit_integration_test(pic3d_reflection_taylor_green_within_one_percent pic3d/tgv2d_reflection.sh ARGS viscous)
 fieldkit_integration_test(pic3d_reflection_second_order_translating_vortex pic3d/tgv2d_reflection.sh ARGS order)
 fieldkit_integration_test(pic3d_closed_box_free_slip pic3d/closed_box.sh)
+fieldkit_integration_test(pic3d_couette_no_slip_lid pic3d/couette.sh)
+fieldkit_integration_test(pic3d_cavity_re100_against_ghia pic3d/cavity_ghia.sh TIMEOUT 600)

@@ -76,7 +76,7 @@ RotationResult rotate(TransferScheme transfer, KernelType kernel) {
     for (int n = 0; n < steps; ++n) {
         advectParticles(state, s, dt, state.faceVelocity, whole, serial);
         transferToGrid(state, s, whole, serial);
-        applyForces(state, still, nullptr, dt);
+        applyForces(state, still, nullptr, nullptr, dt);
         projectVelocity(state, s, nullptr, 1.0, dt);
         transferToParticles(state, s, whole, serial);
         const Vec3 L = angularMomentum(state, g, kernel);
