@@ -254,3 +254,53 @@ TEST(FacesToParticles, TreatsBothWallsOfAnAxisAlike) {
         }
     }
 }
+
+// P2G next to a wall adds each deposit beyond it to the face it mirrors as an image particle's
+// (WallSlip): the same as a periodic box twice as long holding the particles and their mirror
+// images (x' = 2 (o + L) − x, about the upper wall, and so about the lower one by periodicity),
+// with the images' velocities and C as the slip rule reflects them: free slip u' = R u(R x),
+// C' = R C R; no slip at rest u' = −u(R x), C' = −C R (R = diag(−1, 1, 1)). Compared on every
+// stored face but the wall face x = o itself (its own image: the doubled box's deposits there
+// cancel, the wall's are the particles' alone).
+TEST(ParticleToFaces, WallImagesEqualAPeriodicBoxWithMirroredParticles) {
+    std::array<FaceCondition, 6> faces{};
+    faces[Face::xmin].kind = faces[Face::xmax].kind = BoundaryKind::wall;
+    const Grid g({12, 10, 8}, Vec3(-0.4, 0.1, 0.3), Vec3(1.2, 1.0, 0.8), faces);
+    const Grid twice({24, 10, 8}, g.origin(), Vec3(2.4, 1.0, 0.8));
+    const double mirror = 2 * (g.origin()[0] + g.length()[0]);
+    for (WallSlip slip : {WallSlip::free, WallSlip::noSlip}) {
+        const ParticleSet p = randomParticles(g, 6000, 12);
+        ParticleSet both = p;
+        for (std::size_t q = 0; q < p.size(); ++q) {
+            Vec3 x = p.position(q), v = p.velocity(q);
+            Mat3 c = p.affine(q);
+            const Vec3 s(-1, 1, 1);
+            x[0] = mirror - x[0];
+            for (int a = 0; a < 3; ++a) {
+                v[a] = slip == WallSlip::free ? s[a] * v[a] : -v[a];
+                for (int e = 0; e < 3; ++e)
+                    c(a, e) = slip == WallSlip::free ? s[a] * s[e] * c(a, e) : -s[e] * c(a, e);
+            }
+            both.push_back(x, v, p.mass[q]);
+            both.setAffine(both.size() - 1, c);
+        }
+        for (KernelType k : allKernels) {
+            SCOPED_TRACE(std::string(toString(k)) +
+                         (slip == WallSlip::free ? " free slip" : " no slip"));
+            VectorField m = makeVectorField(g), mu = makeVectorField(g);
+            particleToFacesMomentum(p, k, true, m, mu, slip);
+            VectorField m2 = makeVectorField(twice), mu2 = makeVectorField(twice);
+            particleToFacesMomentum(both, k, true, m2, mu2);
+            double worst = 0, scale = 0;
+            loopSerial(g.global(), [&](int i, int j, int kk) {
+                for (int a = 0; a < 3; ++a) {
+                    if (a == 0 && i == 0) continue;
+                    worst = std::max({worst, std::abs(m(i, j, kk, a) - m2(i, j, kk, a)),
+                                      std::abs(mu(i, j, kk, a) - mu2(i, j, kk, a))});
+                    scale = std::max(scale, m2(i, j, kk, a));
+                }
+            });
+            EXPECT_LE(worst, 1e-13 * 7 * scale); // |u + C (x_i − x_p)| ≤ 7 (test_particle_slabs)
+        }
+    }
+}
