@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "Pic3dCase.hpp"
+#include "initial/Regions.hpp"
 #include "particles/Interpolation.hpp"
 #include "particles/Seeding.hpp"
 
@@ -36,9 +37,18 @@ StartState pic3dStartState(const SetFieldsSpec& spec, const Grid& g, double rho,
                            const ParticleSeeding& seeding, Spectral* spectral) {
     VectorField conditionU;
     StartState s = makeSharedStartState(spec, g, rho, spectral, &conditionU);
+    // Obstacles, as lbm3d's: U = 0 in their cells, which take no particles.
+    const bool obstacles = std::any_of(spec.regions.begin(), spec.regions.end(),
+                                       [](const Region& r) { return r.solid.value_or(false); });
+    if (obstacles) addObstacles(s, spec.regions, g);
+    const auto inObstacle = [&](const Vec3& centre) {
+        if (!s.solid) return false;
+        const Vec3 at = (centre - g.origin()).cwiseQuotient(g.spacing());
+        return (*s.solid)(int(at[0]), int(at[1]), int(at[2])) == 1;
+    };
     ParticleSet p =
         seedParticles(g, seeding.particlesPerCell, seeding.seed, rho, [&](const Vec3& centre) {
-            return seededAt(centre, spec.seedParticles, spec.regions);
+            return seededAt(centre, spec.seedParticles, spec.regions) && !inObstacle(centre);
         });
     s.particleVelocityInterpolated = !isPointwise(spec.initial.type);
     if (s.particleVelocityInterpolated) {
@@ -50,7 +60,7 @@ StartState pic3dStartState(const SetFieldsSpec& spec, const Grid& g, double rho,
     for (std::size_t n = 0; n < p.size(); ++n) {
         const Vec3 centre = cellCentreOf(g, p.position(n));
         for (const auto& r : spec.regions)
-            if (r.U && r.contains(centre)) p.setVelocity(n, *r.U);
+            if (r.U && !r.solid.value_or(false) && r.contains(centre)) p.setVelocity(n, *r.U);
     }
     s.particlesNote = s.particleVelocityInterpolated
                           ? ", velocity interpolated from the grid"
@@ -64,7 +74,7 @@ SolverApplication describePic3d() {
     SolverApplication a;
     a.name = "pic3d";
     a.dictionary = pic3dDictSchema;
-    a.regionKeys = {"seedParticles"};
+    a.regionKeys = {"seedParticles", "solid"};
     a.startState = [](const Case& c, const SetFieldsSpec& spec, Spectral* spectral) {
         return pic3dStartState(spec, c.grid(), c.physics().rho, readParticleSeeding(c), spectral);
     };

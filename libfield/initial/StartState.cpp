@@ -69,4 +69,15 @@ StartState makeSharedStartState(const SetFieldsSpec& spec, const Grid& grid, dou
     return s;
 }
 
+void addObstacles(StartState& s, const std::vector<Region>& regions, const Grid& grid) {
+    s.solid = solidMask(regions, grid);
+    s.solidDistance = solidDistance(regions, grid);
+    const auto solid = s.solid->view();
+    auto u = s.U.view();
+    parallelFor(grid.global(), [&](int i, int j, int k) {
+        if (solid(i, j, k))
+            for (int c = 0; c < 3; ++c) u(i, j, k, c) = 0;
+    });
+}
+
 } // namespace fieldkit

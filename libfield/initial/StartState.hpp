@@ -49,4 +49,8 @@ VectorField conditionVelocity(const InitialCondition& ic, const Grid& grid, Spec
 StartState makeSharedStartState(const SetFieldsSpec& spec, const Grid& grid, double rho,
                                 Spectral* spectral, VectorField* conditionU = nullptr);
 
+// The obstacles of the regions (solid = true), for the solvers that read them: s.solid and
+// s.solidDistance on the grid, and U = 0 in the solid cells.
+void addObstacles(StartState& s, const std::vector<Region>& regions, const Grid& grid);
+
 } // namespace fieldkit

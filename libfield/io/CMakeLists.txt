@@ -3,6 +3,7 @@ target_sources(field PRIVATE
   Csv.cpp
   FieldFile.cpp
   FiniteCheck.cpp
+  SolidFields.cpp
   Hdf5.cpp
   Hdf5Attributes.cpp
   Hdf5Inspect.cpp

@@ -118,28 +118,59 @@ void diffuseExplicitly(const PressureDomain& domain, VectorField& u, double nu, 
     const VectorField w = parallel::withGhosts(u, 1, domain.slabs(), domain.communicator());
     const auto v = w.view();
     auto o = u.view();
-    // Component a's neighbour of face `at` along d (side −1 or +1), mirrored beyond a wall.
+    // The cell kinds with two ghost layers: a neighbour face's lower cell lies two cells below
+    // a face on the slab's first plane. Cells beyond a wall are not solid.
+    const CellKinds kinds =
+        parallel::withGhosts(domain.kinds(), 2, domain.slabs(), domain.communicator());
+    const auto kind = kinds.view();
+    const auto solid = [&](const Index3& c) {
+        for (int d = 0; d < 3; ++d)
+            if (!g.periodic(d) && (c[d] < 0 || c[d] >= g.cells(d))) return false;
+        return kind(c[0], c[1], c[2]) == std::uint8_t(CellKind::solid);
+    };
+    // Whether component a's face `f` (between cells f − e_a and f) is an obstacle's: it holds
+    // the solid's velocity, 0.
+    const auto obstacleFace = [&](const Index3& f, int a) {
+        Index3 below = f;
+        below[a] -= 1;
+        return solid(f) || solid(below);
+    };
+    // Component a's neighbour of face `at` along d (side −1 or +1), mirrored beyond a wall and
+    // beyond an obstacle's face.
     const auto neighbour = [&](const Index3& at, int a, int d, int side) {
         Index3 nb = at;
         nb[d] += side;
         const int n = g.cells(d);
-        if (g.periodic(d)) return v(nb[0], nb[1], nb[2], a); // the ghost layer wraps
         if (d == a) {
-            if (nb[d] == n) return 0.0; // the upper wall face
-            if (nb[d] < 0) {            // beyond the lower wall face: odd about it
-                nb[d] = -nb[d];
-                return -v(nb[0], nb[1], nb[2], a);
+            if (!g.periodic(d)) {
+                if (nb[d] == n) return 0.0; // the upper wall face
+                if (nb[d] < 0) {            // beyond the lower wall face: odd about it
+                    nb[d] = -nb[d];
+                    return -v(nb[0], nb[1], nb[2], a);
+                }
             }
-            return v(nb[0], nb[1], nb[2], a);
+            if (obstacleFace(nb, a)) return 0.0; // an obstacle's face along its normal
+            return v(nb[0], nb[1], nb[2], a);    // the ghost layer wraps periodic axes
         }
-        if (nb[d] >= 0 && nb[d] < n) return v(nb[0], nb[1], nb[2], a);
-        const double wall = g.face(Face(2 * d + (side > 0 ? 1 : 0))).velocity[a];
-        return 2 * wall - v(at[0], at[1], at[2], a); // no slip: odd about the wall's velocity
+        if (!g.periodic(d) && (nb[d] < 0 || nb[d] >= n)) {
+            const double wall = g.face(Face(2 * d + (side > 0 ? 1 : 0))).velocity[a];
+            return 2 * wall - v(at[0], at[1], at[2], a); // no slip: odd about the wall's velocity
+        }
+        Index3 nbBelow = nb;
+        nbBelow[a] -= 1;
+        const bool solidAbove = solid(nb);
+        const bool solidBelow = solid(nbBelow);
+        // Both cells of the neighbour face solid: the obstacle's face lies half-way, no slip
+        // is odd about it; one of them solid: the neighbour is an obstacle's corner face, 0.
+        if (solidAbove && solidBelow) return -v(at[0], at[1], at[2], a);
+        if (solidAbove || solidBelow) return 0.0;
+        return v(nb[0], nb[1], nb[2], a);
     };
     parallelFor(g.local(), [&](int i, int j, int k) {
         const Index3 at{i, j, k};
         for (int a = 0; a < 3; ++a) {
             if (!g.periodic(a) && at[a] == 0) continue; // the lower wall face
+            if (obstacleFace(at, a)) continue;          // the projection sets it
             const double here = v(i, j, k, a);
             double lap = 0;
             for (int d = 0; d < 3; ++d) {

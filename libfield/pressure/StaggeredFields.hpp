@@ -30,7 +30,9 @@ void facesFromCells(const PressureDomain& domain, const VectorField& cells, Vect
 // u += ν Δt ∇²u on every face inside the box (the wall faces of a component's own axis keep
 // their value): the explicit viscous step on the staggered grid, the 7-point Laplacian of each
 // component with the walls' mirror images beyond them (no slip: the tangential image is
-// 2 u_wall − u, the normal one −u). Stable for Δt ≤ explicitViscousLimit. Collective.
+// 2 u_wall − u, the normal one −u), and likewise beyond an obstacle's faces (no slip on the
+// staircase of solid cells; the obstacles' own faces keep their value, the projection sets
+// them to 0). Stable for Δt ≤ explicitViscousLimit. Collective.
 void diffuseExplicitly(const PressureDomain& domain, VectorField& u, double nu, double dt);
 // 1 / (2 ν Σ_a 1/dx_a²) over the axes of more than one cell (dx²/(2 d ν) on a uniform grid).
 double explicitViscousLimit(const Grid& g, double nu);

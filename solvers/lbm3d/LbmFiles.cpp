@@ -106,35 +106,6 @@ std::filesystem::path fieldsFile(const io::TimeEntry& start) {
     return path;
 }
 
-bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::uint8_t>& solid,
-               const parallel::Communicator& comm) {
-    solid = Field<std::uint8_t>(g, 1, 0, "solid");
-    const io::FieldFileReader in(fields, g);
-    if (!in.has("solid")) return false;
-    in.read("solid", solid);
-    if (const auto bad = firstFailing(
-            solid, [](std::uint8_t v) { return v <= 1; }, comm, true))
-        throw InputError(fields.string() + ": dataset 'solid' holds " + std::to_string(int(*bad)) +
-                         "; expected 0 (fluid) or 1 (solid)");
-    bool any = false;
-    for (std::int64_t n = 0; n < solid.size(); ++n) any = any || solid.data()[n] == 1;
-    return comm.anyTrue(any);
-}
-
-std::optional<ScalarField> readSolidDistance(const std::filesystem::path& fields, const Grid& g,
-                                             const parallel::Communicator& comm) {
-    const io::FieldFileReader in(fields, g);
-    if (!in.has("solidDistance"))
-        throw InputError(fields.string() +
-                         ": no dataset 'solidDistance'; expected the obstacles' signed distance "
-                         "for system/lbm3dDict obstacleBoundary bouzidi (setFields writes it "
-                         "beside the solid mask)");
-    ScalarField d = makeScalarField(g, "solidDistance");
-    in.read("solidDistance", d);
-    io::requireFinite(d, fields, "solidDistance", comm);
-    return d;
-}
-
 Start readStart(const std::filesystem::path& fields, const parallel::SlabDecomposition& slabs,
                 const Setup& s, lbm::LatticeBoltzmann& lbm, const parallel::Communicator& comm) {
     const Grid& g = slabs.localGrid();

@@ -26,15 +26,6 @@ struct Start {
 };
 
 std::filesystem::path fieldsFile(const io::TimeEntry& start);
-// The obstacle mask of the start time (all zero when the file has no `solid`); true if any
-// (on any rank).
-bool readSolid(const std::filesystem::path& fields, const Grid& g, Field<std::uint8_t>& solid,
-               const parallel::Communicator& comm = parallel::Communicator::serial());
-// The obstacles' signed distance (setFields' solidDistance) for interpolated bounce-back; an
-// InputError naming the file if it has none.
-std::optional<ScalarField>
-readSolidDistance(const std::filesystem::path& fields, const Grid& g,
-                  const parallel::Communicator& comm = parallel::Communicator::serial());
 // The start state from fields.h5: the populations f when it holds them, else f from U and ρ
 // (from rho, or p) with the strain rate's non-equilibrium part unless lbm3dDict says
 // initialisation = equilibrium. slabs: the grid's decomposition (g is its local grid).

@@ -6,6 +6,7 @@
 #include "LbmFiles.hpp"
 #include "core/Loop.hpp"
 #include "initial/SetFieldsDict.hpp"
+#include "io/SolidFields.hpp"
 
 namespace fieldkit::lbm3d {
 
@@ -30,9 +31,10 @@ LbmSolver::LbmSolver(const Case& c, const Setup& setup, const parallel::SlabDeco
     : case_(c), setup_(setup), slabs_(slabs), run_(run), comm_(run.communicator()), log_(log) {
     const Grid& slab = slabs.localGrid();
     const auto fields = fieldsFile(run.start());
-    obstacles_ = readSolid(fields, slab, solid_, comm_);
+    obstacles_ = io::readSolid(fields, slab, solid_, comm_);
     if (obstacles_ && setup.interpolatedObstacles)
-        solidDistance_ = readSolidDistance(fields, slab, comm_);
+        solidDistance_ =
+            io::readSolidDistance(fields, slab, "system/lbm3dDict obstacleBoundary bouzidi", comm_);
     const ScalarField* distance = solidDistance_ ? &*solidDistance_ : nullptr;
     lbm_ = lbm::LatticeBoltzmann::create(slabs, comm_, setup.faces, obstacles_ ? &solid_ : nullptr,
                                          setup.lattice, distance);

@@ -1,10 +1,13 @@
 #include "PicFiles.hpp"
 
+#include <functional>
+
 #include "PicSteps.hpp"
 #include "core/Error.hpp"
 #include "io/FieldFile.hpp"
 #include "io/FiniteCheck.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/SolidFields.hpp"
 #include "parallel/Halo.hpp"
 #include "particles/FaceTransfer.hpp"
 #include "particles/Seeding.hpp"
@@ -23,6 +26,18 @@ void affineFromFaces(ParticleSet& p, const Settings& settings, const VectorField
 }
 
 } // namespace
+
+void readObstacles(const io::TimeEntry& start, State& s, const parallel::SlabDecomposition& slabs,
+                   const parallel::Communicator& comm, int ghosts) {
+    const auto fieldsPath = start.path / "fields.h5";
+    if (!std::filesystem::exists(fieldsPath)) return; // readStartTime says what is missing
+    Field<std::uint8_t> solid;
+    if (!io::readSolid(fieldsPath, slabs.localGrid(), solid, comm)) return;
+    s.solid = comm.isParallel() ? parallel::withGhosts(solid, ghosts, slabs, comm) : solid;
+    if (io::FieldFileReader(fieldsPath, slabs.localGrid()).has("solidDistance"))
+        s.solidDistance =
+            io::readSolidDistance(fieldsPath, slabs.localGrid(), "pic3d's obstacles", comm);
+}
 
 Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry& start, State& s,
                     const pressure::PressureDomain& domain) {
@@ -57,8 +72,14 @@ Start readStartTime(const Case& c, const Settings& settings, const io::TimeEntry
         for (int a = 0; a < 3; ++a)
             io::requireFinite(s.particles.v[std::size_t(a)], particlesPath, "v", comm);
     } else {
+        std::function<bool(const Vec3&)> fluid; // every cell without obstacles
+        if (s.solid)
+            fluid = [&](const Vec3& centre) {
+                const Vec3 at = (centre - g.origin()).cwiseQuotient(g.spacing());
+                return (*s.solid)(int(at[0]), int(at[1]), int(at[2])) == 0;
+            };
         s.particles = seedParticlesOfCells(g, slabs.localGrid().local(), settings.particlesPerCell,
-                                           settings.seed, c.physics().rho);
+                                           settings.seed, c.physics().rho, fluid);
         // The condition's velocity, U, as setFields seeds it (cell-centred, across slab faces).
         const VectorField U =
             comm.isParallel()
@@ -78,6 +99,8 @@ void writeTimeFiles(const std::filesystem::path& dir, const io::FileMeta& meta, 
     fields.write("U", s.cellVelocity);
     fields.write("Uf", s.faceVelocity);
     fields.write("p", s.pressure);
+    if (s.solid) fields.write("solid", *s.solid);
+    if (s.solidDistance) fields.write("solidDistance", *s.solidDistance);
     fields.close();
     io::writeParticles(dir / "particles.h5", c.grid(), meta, s.particles, comm);
 }

@@ -30,6 +30,20 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
       spectral_(makeSpectral(c, slabs_, comm_)), domain_(slabs_, comm_),
       s_(slabs_.localGrid(), comm_.isParallel() ? transferGhostPlanes : 0) {
     const Grid& grid = c.grid();
+    // Obstacles (setFields' solid regions) are cells of the pressure domain, and with viscosity
+    // they need the explicit viscous step the walls use.
+    readObstacles(run.start(), s_, slabs_, comm_, advectionGhostPlanes);
+    if (s_.solid) {
+        domain_ = pressure::PressureDomain(slabs_, comm_, *s_.solid);
+        if (c.physics().nu > 0 && !settings_.viscousLimit) {
+            settings_.viscousLimit = pressure::explicitViscousLimit(grid, c.physics().nu);
+            if (!c.control().maxCo && c.control().deltaT > *settings_.viscousLimit)
+                throw c.controlDict().error(
+                    "deltaT", "a step within the explicit viscous limit dx^2 / (2 d nu) = " +
+                                  std::to_string(*settings_.viscousLimit) +
+                                  " (pic3d's viscosity with obstacles is explicit)");
+        }
+    }
     if (settings_.projection != Projection::none) {
         const pressure::PoissonMethod method =
             settings_.pressureSolver.value_or(pressure::automaticMethod(domain_));
@@ -63,6 +77,10 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
         if (!grid.fullyPeriodic())
             o << (c.physics().nu > 0 ? "; walls no-slip" : "; walls free-slip (nu = 0)");
         log.info(o.str());
+        if (s_.solid)
+            log.info("Obstacles: " + std::to_string(grid.cellCount() - domain_.fluidCells()) +
+                     " solid cells (no slip on their faces; particles carried into them are "
+                     "moved back to the nearest fluid cell)");
         // OpenFOAM's solverInfo: the solve of every step, one row each.
         if (multigrid && comm_.isRoot())
             solverInfo_ = std::make_unique<io::CsvWriter>(
@@ -74,12 +92,13 @@ PicSolver::PicSolver(const Case& c, const Settings& settings,
                     "relative residual |b - L p| / |b|"});
     }
     if (c.physics().g.squaredNorm() > 0 && settings_.projection != Projection::none &&
-        grid.fullyPeriodic())
+        grid.fullyPeriodic() && !s_.solid)
         log.info("Note: on the periodic box the body force g only accelerates the mean flow "
                  "(METHODS 3)");
     if (settings_.viscousLimit)
-        log.info("Viscosity: explicit with walls (no slip; lids move), deltaT <= " +
-                 std::to_string(*settings_.viscousLimit) +
+        log.info(std::string("Viscosity: explicit with ") +
+                 (grid.fullyPeriodic() ? "obstacles (no slip" : "walls (no slip; lids move") +
+                 "), deltaT <= " + std::to_string(*settings_.viscousLimit) +
                  (c.control().maxCo ? ", with maxCo's" : ""));
     if (!c.control().maxCo) {
         const double co = courantNumber(s_, grid, c.control().deltaT, comm_);

@@ -4,6 +4,8 @@
 // as U and sampled. An exact restart needs the particles (with C for APIC) and the face
 // velocity (advection through the grid uses it), both written every time.
 #include <array>
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/Field.hpp"
@@ -18,6 +20,11 @@ struct State {
     VectorField faceVelocityOld; // the particle-to-grid velocity, for FLIP
     VectorField cellVelocity;    // U: the faces' means at the cell centres
     ScalarField pressure;        // p from the projection
+    // The obstacles of setFields' solid regions (empty without): the mask, on a slab with the
+    // ghost planes keepOutOfSolids reads (particles/Obstacles.hpp), and their signed distance
+    // when the start time had it; both written back each time.
+    std::optional<Field<std::uint8_t>> solid;
+    std::optional<ScalarField> solidDistance;
 
     // Advection-reflection's (METHODS §2a) values within a step, made on its first use:
     // u⁰ (the face velocity the step starts from), the velocity after the first half's forces

@@ -7,6 +7,7 @@
 #include "parallel/Halo.hpp"
 #include "parallel/ParticleMigration.hpp"
 #include "particles/FaceTransfer.hpp"
+#include "particles/Obstacles.hpp"
 #include "pressure/StaggeredFields.hpp"
 
 namespace fieldkit::pic3d {
@@ -22,6 +23,7 @@ void advectParticles(State& s, const Settings& settings, double dt, const Vector
                            settings.wallSlip);
     }
     s.particles.reflectAtWalls(through.grid());
+    if (s.solid) keepOutOfSolids(s.particles, *s.solid);
     if (comm.isParallel()) parallel::migrateParticles(s.particles, slabs, comm); // wrapped above
 }
 
@@ -59,7 +61,7 @@ void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral
         });
     }
     if (physics.nu > 0) {
-        if (spectral)
+        if (spectral && walls->everyCellFluid())
             spectral->diffuse(s.faceVelocity, physics.nu, dt);
         else
             pressure::diffuseExplicitly(*walls, s.faceVelocity, physics.nu, dt);
@@ -142,6 +144,7 @@ void advectSecondHalf(State& s, const Settings& settings, double dt,
     }
     p.wrapPeriodic(s.faceVelocity.grid());
     p.reflectAtWalls(s.faceVelocity.grid());
+    if (s.solid) keepOutOfSolids(p, *s.solid);
     if (comm.isParallel()) parallel::migrateParticles(p, slabs, comm);
 }
 

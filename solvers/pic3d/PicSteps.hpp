@@ -27,7 +27,8 @@ constexpr int advectionGhostPlanes = 5;
 // 1. x_p += dt v_p (euler) or through the face velocity `through` (rk2, rk3: the last projected
 //    field, s.faceVelocity, in METHODS §2's step); wrapped into the box. On slabs each particle
 //    then migrates to the rank owning its cell; rk2 and rk3 sample a copy of the velocity with
-//    advectionGhostPlanes filled.
+//    advectionGhostPlanes filled. Particles carried into an obstacle are moved back out
+//    (particles/Obstacles.hpp) before they migrate.
 void advectParticles(State& s, const Settings& settings, double dt, const VectorField& through,
                      const parallel::SlabDecomposition& slabs, const parallel::Communicator& comm);
 // 2. m_{i,a}, u_{i,a} from the particles on each component's faces (with APIC's affine term);
@@ -35,9 +36,10 @@ void advectParticles(State& s, const Settings& settings, double dt, const Vector
 //    are added into the faces they image (parallel::addGhostsToOwners), then u = (mu) / m.
 void transferToGrid(State& s, const Settings& settings, const parallel::SlabDecomposition& slabs,
                     const parallel::Communicator& comm);
-// 3. u_{i,a} += g_a dt where m_{i,a} > 0, and the viscous step: on a periodic box (spectral
-//    given) the exact factor exp(-nu k^2 dt) on each component, in a box with walls the explicit
-//    step of pressure/StaggeredFields.hpp on `walls`' grid (no-slip walls and lids).
+// 3. u_{i,a} += g_a dt where m_{i,a} > 0, and the viscous step: on a periodic box without
+//    obstacles (spectral given) the exact factor exp(-nu k^2 dt) on each component, with walls
+//    or obstacles the explicit step of pressure/StaggeredFields.hpp on `walls`' cells (no slip
+//    on walls, lids and obstacles).
 void applyForces(State& s, const PhysicalProperties& physics, Spectral* spectral,
                  const pressure::PressureDomain* walls, double dt);
 // 4. u <- u − (dt/rho) G p with D u = 0 (pressure/FaceProjection.hpp), and the pressure p

@@ -25,6 +25,7 @@ fieldkit_mpi_pic3d(parallel_flip_reflection_matches_serial flip rk2 0.02 ranks r
 fieldkit_mpi_pic3d(parallel_apic_euler_reflection_matches_serial apic euler 0 ranks reflection)
 fieldkit_mpi_pic3d(restart_from_2_ranks_on_3_matches_serial apic rk2 0.02 restart)
 fieldkit_mpi_pic3d(parallel_walls_refused apic euler 0 walls)
+fieldkit_mpi_pic3d(parallel_obstacle_multigrid_matches_serial apic rk2 0.02 obstacle)
 # SIGTERM to one rank and to mpirun: one consistent time, every rank ends (every solver).
 foreach(solver lbm3d vortex3d pic3d)
   fieldkit_integration_test(mpi_${solver}_sigterm mpi/sigterm_under_mpirun.sh TIMEOUT 180

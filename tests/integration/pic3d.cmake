@@ -10,3 +10,6 @@ fieldkit_integration_test(pic3d_reflection_second_order_translating_vortex pic3d
 fieldkit_integration_test(pic3d_closed_box_free_slip pic3d/closed_box.sh)
 fieldkit_integration_test(pic3d_couette_no_slip_lid pic3d/couette.sh)
 fieldkit_integration_test(pic3d_cavity_re100_against_ghia pic3d/cavity_ghia.sh TIMEOUT 600)
+fieldkit_integration_test(pic3d_obstacle_array_matches_lbm3d pic3d/obstacle_array.sh ARGS lbm3d)
+fieldkit_integration_test(pic3d_obstacle_array_against_sangani_acrivos pic3d/obstacle_array.sh
+                          ARGS sanganiAcrivos LONG TIMEOUT 900)

@@ -110,12 +110,14 @@ TEST(Registry, WarnsAboutRegionKeysOnlyAnotherSolverReads) {
     r.seedParticles = false;
     spec.regions = {r};
     const auto pic = regionWarnings(describePic3d(), spec);
-    EXPECT_TRUE(mentions(pic, "[region.r] solid is for lbm3d; ignored for pic3d"));
+    EXPECT_FALSE(mentions(pic, "solid is for")); // pic3d's obstacles
     EXPECT_FALSE(mentions(pic, "seedParticles is for"));
     const auto lbm = regionWarnings(describeLbm3d(), spec);
     EXPECT_TRUE(mentions(lbm, "[region.r] seedParticles is for pic3d; ignored for lbm3d"));
     EXPECT_FALSE(mentions(lbm, "solid is for"));
-    EXPECT_EQ(regionWarnings(describeVortex3d(), spec).size(), 2u);
+    const auto vortex = regionWarnings(describeVortex3d(), spec);
+    EXPECT_EQ(vortex.size(), 2u);
+    EXPECT_TRUE(mentions(vortex, "[region.r] solid is for pic3d and lbm3d; ignored for vortex3d"));
     spec.regions = {Region{}};
     spec.regions[0].name = "empty";
     EXPECT_TRUE(mentions(regionWarnings(describeLbm3d(), spec),

@@ -1,7 +1,7 @@
 // setFields: writes the start time directory of a case from system/setFieldsDict, for the
 // solver controlDict.application names (pic3d, lbm3d, vortex3d): U and p always, omega and
-// vortex particles for vortex3d, the solid mask for lbm3d, seeded particles for pic3d (their
-// number and seed from system/pic3dDict). An existing start directory is replaced whole, as
+// vortex particles for vortex3d, the solid mask for lbm3d and pic3d, seeded particles for pic3d
+// (their number and seed from system/pic3dDict). An existing start directory is replaced whole, as
 // OpenFOAM's setFields overwrites; the case's XDMF index is refreshed after it.
 #include <iostream>
 #include <memory>
@@ -31,7 +31,7 @@ Application setFieldsApplication() {
         "setFields",
         "Writes the start time directory from system/setFieldsDict for the solver that\n"
         "controlDict.application names: U and p; omega and vortex particles (vortex3d); the\n"
-        "solid mask and its signed distance solidDistance (lbm3d); particles seeded as\n"
+        "solid mask and its signed distance solidDistance (lbm3d, pic3d); particles seeded as\n"
         "system/pic3dDict says (pic3d). An existing start directory is replaced whole.\n"
         "setFieldsDict sections: [initial] (type and its keys), [ring.NAME] per vortex ring\n"
         "(type = vortexRing), [region.NAME] (box, sphere, cylinder: U, solid, seedParticles\n"

@@ -6,7 +6,8 @@ relative to the reference run's scale (stated below). Particle order differs bet
 gap between sorted x values must exceed the position tolerance by far, so that round-off cannot
 reorder them.
 
-usage: pic3d_compare.py REFERENCE OTHER TIME TOLERANCE
+usage: pic3d_compare.py REFERENCE OTHER TIME TOLERANCE [countParticles]
+countParticles: compare the particles by count only (a tolerance too coarse to match sets by x).
 Exit 1 if a difference exceeds TOLERANCE (relative); prints each measured difference."""
 import csv
 import sys
@@ -15,6 +16,7 @@ import h5py
 import numpy as np
 
 ref, other, time, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+count_only = len(sys.argv) > 5 and sys.argv[5] == "countParticles"
 worst = 0.0
 
 
@@ -32,7 +34,7 @@ with h5py.File(f"{ref}/{time}/fields.h5", "r") as a, h5py.File(f"{other}/{time}/
     if sorted(a.keys()) != sorted(b.keys()):
         sys.exit(f"fields.h5 datasets differ: {sorted(a.keys())} vs {sorted(b.keys())}")
     for name in a:
-        x, y = a[name][...], b[name][...]
+        x, y = a[name][...].astype(float), b[name][...].astype(float)
         report(f"fields.h5 {name} (max |difference| / max |value|)", relative(x, y, np.max(np.abs(x))))
     speed = float(np.max(np.abs(a["U"][...])))
 
@@ -43,12 +45,16 @@ with h5py.File(f"{ref}/{time}/particles.h5", "r") as a, h5py.File(f"{other}/{tim
     if xa.shape != xb.shape:
         sys.exit(f"particles.h5: {xa.shape[0]} vs {xb.shape[0]} particles")
     length = float(np.max(xa) - np.min(xa))
+    if count_only:
+        print(f"particles: {xa.shape[0]} in both (compared by count)")
     oa, ob = np.argsort(xa[:, 0], kind="stable"), np.argsort(xb[:, 0], kind="stable")
     gap = float(np.min(np.diff(xa[oa, 0])))
     print(f"particles: {xa.shape[0]}, smallest gap of sorted x {gap:.3g} (box {length:.3g})")
-    if gap <= 100 * tol * length:
+    if count_only:
+        pass
+    elif gap <= 100 * tol * length:
         sys.exit("particles: sorted x values too close to match the sets by x")
-    for name in a:
+    for name in [] if count_only else a:
         x, y = a[name][...][oa], b[name][...][ob]
         scale = length if name == "x" else float(np.max(np.abs(x)))
         report(f"particles.h5 {name} (as a set, against max |value|)", relative(x, y, scale))

@@ -5,6 +5,11 @@
 # mode `restart`: written by 2 ranks to t = 0.25 and restarted on 3; mode `walls`: a box with
 # walls is refused under -parallel. U and p, the particles as a set, and every diagnostics.csv
 # column must equal the serial (uninterrupted) run's to round-off.
+# Mode `obstacle`: a solid ball (radius 1.2, across the slab faces of 2 and 3 ranks) in the same
+# box, the multigrid solve to pressureTolerance 1e-10, 1, 2, 3 ranks against the serial run over
+# its steps (at most 10) within 100 x pressureTolerance of each quantity's scale (issue 17: hypre's
+# iterations are not the same arithmetic on every rank count); the particles by count (at that
+# tolerance two particles' sorted x may swap), every particle outside the solid cells.
 #
 # Tolerance: the runs differ only in the order of floating-point operations: FFTW-MPI's
 # factorisation (each transform O(eps log2 N) relative), the order particle contributions are
@@ -58,6 +63,15 @@ fi
 
 serial="$FIELDKIT_SCRATCH/serial"
 make_case "$serial" "$transfer" "$advection" "$nu"
+if [ "$mode" = obstacle ]; then
+    printf '[region.ball]\nshape = sphere\ncentre = 3.1 3.1 2.9\nradius = 1.2\nsolid = true\n' \
+        >> "$serial/system/setFieldsDict"
+    printf 'pressureTolerance = 1e-10\n' >> "$serial/system/pic3dDict"
+    sed -i 's/^endTime = .*/endTime = 0.3/; s/^writeInterval = .*/writeInterval = 0.3/' \
+        "$serial/system/controlDict"
+    setFields -case "$serial" > "$serial/log.setFields"
+    $PY -c "import h5py; f = h5py.File('$serial/0/fields.h5', 'r+'); u = f['U']; a = u[...]; a[..., 2] += 0.8; a[f['solid'][...] == 1] = 0; u[...] = a"
+fi
 fresh() { rm -rf "$1" && cp -r "$serial" "$1"; }
 for n in 1 2 3; do fresh "$FIELDKIT_SCRATCH/np$n"; done
 fresh "$FIELDKIT_SCRATCH/restart"
@@ -67,9 +81,33 @@ steps=$($PY -c "import h5py; print(h5py.File('$serial/$last/fields.h5')['/'].att
 transforms=20
 [ "$splitting" = reflection ] && transforms=40
 tol=$($PY -c "import math; print(2.2e-16 * math.log2(16 * 16 * 15) * $transforms * $steps)")
+if [ "$mode" = obstacle ]; then
+    [ "$steps" -le 10 ] || { echo "FAIL: $steps steps; the comparison holds over at most 10"; exit 1; }
+    tol=1e-8
+    grep -q "Obstacles: .* solid cells" "$serial/log"
+fi
 echo "$transfer, advection $advection, nu $nu, $splitting: last time $last, $steps steps, tolerance $tol"
 
-if [ "$mode" = ranks ]; then
+if [ "$mode" = obstacle ]; then
+    for n in 1 2 3; do
+        dir="$FIELDKIT_SCRATCH/np$n"
+        mpirun "$n" pic3d -case "$dir" -parallel > "$dir/log"
+        echo "== $n ranks, multigrid"
+        $compare "$serial" "$dir" "$last" "$tol" countParticles
+    done
+    $PY - "$serial/$last" <<'PYEOF'
+import sys, h5py, numpy as np
+d = sys.argv[1]
+with h5py.File(f"{d}/fields.h5") as f, h5py.File(f"{d}/particles.h5") as p:
+    solid, x = f["solid"][...], p["x"][...]
+    nz, ny, nx = solid.shape
+    cell = np.floor(x / np.array([6.283185307179586 / nx, 6.283185307179586 / ny,
+                                  5.890486225480862 / nz])).astype(int)
+    inside = int(solid[cell[:, 2], cell[:, 1], cell[:, 0]].sum())
+print(f"particles in solid cells: {inside} of {x.shape[0]}")
+sys.exit(0 if inside == 0 else 1)
+PYEOF
+elif [ "$mode" = ranks ]; then
     for n in 1 2 3; do
         dir="$FIELDKIT_SCRATCH/np$n"
         mpirun "$n" pic3d -case "$dir" -parallel > "$dir/log"

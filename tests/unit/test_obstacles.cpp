@@ -1,0 +1,116 @@
+// Obstacles on the staggered grid of pic3d (METHODS §3a): particles carried into a solid cell
+// go back to the nearest point of the nearest fluid cell and none is lost
+// (particles/Obstacles.hpp), and the explicit viscous step sees an obstacle's faces as no-slip
+// walls (pressure/StaggeredFields.hpp): rows of solid cells in a periodic box give the same
+// step as the walls of a channel, the same arithmetic, so equal to the last bit.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/Error.hpp"
+#include "core/Loop.hpp"
+#include "parallel/SlabDecomposition.hpp"
+#include "particles/Obstacles.hpp"
+#include "pressure/PressureDomain.hpp"
+#include "pressure/StaggeredFields.hpp"
+
+using namespace fieldkit;
+
+extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+
+namespace {
+
+std::array<FaceCondition, 6> periodicFaces() { return {}; }
+
+// An 8 x 8 x 1 box of unit cells, periodic, solid in cells [3, 5] x [3, 5].
+Field<std::uint8_t> blockOfSolid(const Grid& g) {
+    Field<std::uint8_t> solid(g, 1, 0, "solid");
+    loopSerial(g.global(),
+               [&](int i, int j, int k) { solid(i, j, k) = i >= 3 && i <= 5 && j >= 3 && j <= 5; });
+    return solid;
+}
+
+} // namespace
+
+TEST(KeepOutOfSolids, MovesParticlesToTheNearestFluidCellAndLosesNone) {
+    const Grid g({8, 8, 1}, Vec3::Zero(), Vec3(8, 8, 1), periodicFaces());
+    const Field<std::uint8_t> solid = blockOfSolid(g);
+    ParticleSet p;
+    p.push_back(Vec3(4.2, 4.5, 0.5), Vec3(1, 2, 0), 1); // deep: 1.2 from the left face
+    p.push_back(Vec3(3.3, 5.9, 0.5), Vec3::Zero(), 1);  // near the top face (0.1 from it)
+    p.push_back(Vec3(1.5, 1.5, 0.5), Vec3::Zero(), 1);  // in the fluid
+    EXPECT_EQ(keepOutOfSolids(p, solid), 2u);
+    ASSERT_EQ(p.size(), 3u);
+    const double inset = 1e-6;
+    EXPECT_DOUBLE_EQ(p.x[0][0], 3 - inset);
+    EXPECT_DOUBLE_EQ(p.x[1][0], 4.5);
+    EXPECT_DOUBLE_EQ(p.x[0][1], 3.3);
+    EXPECT_DOUBLE_EQ(p.x[1][1], 6 + inset);
+    EXPECT_EQ(p.position(2), Vec3(1.5, 1.5, 0.5));
+    EXPECT_EQ(p.velocity(0), Vec3(1, 2, 0)); // only positions change
+}
+
+TEST(KeepOutOfSolids, CrossesPeriodicFacesAndNeverAWall) {
+    std::array<FaceCondition, 6> faces{};
+    faces[Face(2)].kind = BoundaryKind::wall; // ymin
+    faces[Face(3)].kind = BoundaryKind::wall; // ymax
+    const Grid g({8, 8, 1}, Vec3::Zero(), Vec3(8, 8, 1), faces);
+    Field<std::uint8_t> solid(g, 1, 0, "solid");
+    loopSerial(g.global(), [&](int i, int j, int k) { solid(i, j, k) = i == 0 || j == 0; });
+    ParticleSet p;
+    p.push_back(Vec3(0.2, 4.5, 0.5), Vec3::Zero(), 1); // nearest fluid across x = 0: cell 7
+    p.push_back(Vec3(4.5, 0.3, 0.5), Vec3::Zero(), 1); // the wall below: up into row 1
+    EXPECT_EQ(keepOutOfSolids(p, solid), 2u);
+    EXPECT_DOUBLE_EQ(p.x[0][0], 8 - 1e-6); // wrapped into the box
+    EXPECT_DOUBLE_EQ(p.x[1][1], 1 + 1e-6);
+}
+
+TEST(KeepOutOfSolids, AParticleDeeperThanTheSearchIsARunError) {
+    const Grid g({16, 16, 1}, Vec3::Zero(), Vec3(16, 16, 1), periodicFaces());
+    Field<std::uint8_t> solid(g, 1, 0, "solid");
+    loopSerial(g.global(), [&](int i, int j, int k) { solid(i, j, k) = i >= 2 && i <= 13; });
+    ParticleSet p;
+    p.push_back(Vec3(8.5, 8.5, 0.5), Vec3::Zero(), 1);
+    EXPECT_THROW(keepOutOfSolids(p, solid), RunError);
+}
+
+TEST(DiffuseExplicitly, RowsOfSolidCellsAreNoSlipWalls) {
+    // A channel with walls at y = 0 and y = 8 (8 rows), and a periodic box of 10 rows whose
+    // first and last are solid: fluid row j of the channel is row j + 1 of the box.
+    std::array<FaceCondition, 6> walls{};
+    walls[Face(2)].kind = BoundaryKind::wall;
+    walls[Face(3)].kind = BoundaryKind::wall;
+    const Index3 nChannel{6, 8, 5}, nBox{6, 10, 5};
+    const Grid channel(nChannel, Vec3::Zero(), Vec3(6, 8, 5) * 0.1, walls);
+    const Grid box(nBox, Vec3::Zero(), Vec3(6, 10, 5) * 0.1, periodicFaces());
+    const parallel::SlabDecomposition channelSlabs(channel, parallel::Communicator::serial());
+    const parallel::SlabDecomposition boxSlabs(box, parallel::Communicator::serial());
+    pressure::CellKinds kinds(box, 1, 0, "kinds");
+    loopSerial(box.global(), [&](int i, int j, int k) {
+        kinds(i, j, k) =
+            std::uint8_t(j == 0 || j == 9 ? pressure::CellKind::solid : pressure::CellKind::fluid);
+    });
+    const pressure::PressureDomain inChannel(channelSlabs, parallel::Communicator::serial());
+    const pressure::PressureDomain inBox(boxSlabs, parallel::Communicator::serial(), kinds);
+
+    // Random faces, the prescribed ones 0 (the wall faces, the obstacles' faces).
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    VectorField uChannel(channel, 3, 0, "U"), uBox(box, 3, 0, "U");
+    uBox.fill(0);
+    loopSerial(channel.global(), [&](int i, int j, int k) {
+        for (int a = 0; a < 3; ++a) {
+            const double value = a == 1 && j == 0 ? 0.0 : u(rng);
+            uChannel(i, j, k, a) = value;
+            uBox(i, j + 1, k, a) = value;
+        }
+    });
+    const double nu = 0.3, dt = 0.2 * pressure::explicitViscousLimit(channel, nu);
+    pressure::diffuseExplicitly(inChannel, uChannel, nu, dt);
+    pressure::diffuseExplicitly(inBox, uBox, nu, dt);
+    loopSerial(channel.global(), [&](int i, int j, int k) {
+        for (int a = 0; a < 3; ++a)
+            ASSERT_EQ(uBox(i, j + 1, k, a), uChannel(i, j, k, a))
+                << "component " << a << " at " << i << " " << j << " " << k;
+    });
+}
