@@ -5,8 +5,10 @@
 #include "PicFiles.hpp"
 #include "PicSteps.hpp"
 #include "core/Error.hpp"
+#include "initial/SetFieldsDict.hpp"
 #include "particles/FaceTransfer.hpp"
 #include "particles/Kernels.hpp"
+#include "pressure/ObstacleForce.hpp"
 #include "pressure/StaggeredFields.hpp"
 #include "run/Health.hpp"
 
@@ -267,6 +269,33 @@ std::string PicSolver::summary(double dt) const {
         o << "  pressure: " << pressure_->iterations << " iterations, residual "
           << *pressure_->relativeResidual;
     return o.str();
+}
+
+// The surface balance on the staircase (pressure/ObstacleForce.hpp) of the state the step
+// ended with.
+std::optional<ObstacleLoad> PicSolver::obstacleLoad(const Vec3& centre) {
+    if (!s_.solid) return std::nullopt;
+    const pressure::Load l = pressure::obstacleLoad(
+        domain_, s_.faceVelocity, s_.pressure, case_.physics().rho, case_.physics().nu, centre);
+    ObstacleLoad load;
+    load.force = l.force;
+    load.moment = l.moment;
+    return load;
+}
+
+// forceCoefficients' defaults: the solid regions' frontal area, centre and size from their
+// setFields shapes (the velocity is the section's referenceVelocity: pic3d has no inlet yet).
+ForceReference PicSolver::forceReference() const {
+    ForceReference r;
+    const SetFieldsDict dict = readSetFieldsDict(case_);
+    const ObstacleReference body = obstacleReference(dict.spec.regions, r.dragDir, case_.grid());
+    r.centre = body.centre;
+    r.length = body.length;
+    if (body.area) {
+        r.area = body.area;
+        r.areaSource = "from " + body.description;
+    }
+    return r;
 }
 
 const Field<double>* PicSolver::field(std::string_view name) const {

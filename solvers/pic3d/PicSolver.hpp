@@ -37,6 +37,9 @@ public:
     std::string summary(double dt) const override;
     int diagnosticsInterval() const override { return settings_.diagnosticsInterval; }
     const Field<double>* field(std::string_view name) const override;
+    std::optional<ObstacleLoad> obstacleLoad(const Vec3& centre) override;
+    bool hasObstacles() const override { return bool(s_.solid); }
+    ForceReference forceReference() const override;
     void updateFields() override;
 
 private:

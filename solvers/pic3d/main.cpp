@@ -9,6 +9,7 @@
 #include "applications/Registry.hpp"
 #include "case/Case.hpp"
 #include "case/CommandLine.hpp"
+#include "initial/SetFieldsDict.hpp"
 #include "run/SolverMain.hpp"
 
 using namespace fieldkit;
@@ -22,6 +23,8 @@ Application pic3dApplication() {
         "PIC, FLIP, PIC/FLIP blend and APIC fluid on the staggered grid, projected by FFT on a "
         "periodic box and by cosine transforms or multigrid in a box with walls.");
     app.dictionaries.push_back(pic3dDictSchema());
+    // Its solid regions give forceCoefficients' default area, centre and length.
+    app.dictionaries.push_back(setFieldsDictSchema());
     app.acceptsParallel = true;
     return app;
 }

@@ -2,7 +2,8 @@
 // go back to the nearest point of the nearest fluid cell and none is lost
 // (particles/Obstacles.hpp), and the explicit viscous step sees an obstacle's faces as no-slip
 // walls (pressure/StaggeredFields.hpp): rows of solid cells in a periodic box give the same
-// step as the walls of a channel, the same arithmetic, so equal to the last bit.
+// step as the walls of a channel, the same arithmetic, so equal to the last bit; the load on the
+// obstacles is the boundary term of the discrete momentum equation summed over the fluid faces.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -11,6 +12,7 @@
 #include "core/Loop.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "particles/Obstacles.hpp"
+#include "pressure/ObstacleForce.hpp"
 #include "pressure/PressureDomain.hpp"
 #include "pressure/StaggeredFields.hpp"
 
@@ -113,4 +115,70 @@ TEST(DiffuseExplicitly, RowsOfSolidCellsAreNoSlipWalls) {
             ASSERT_EQ(uBox(i, j + 1, k, a), uChannel(i, j, k, a))
                 << "component " << a << " at " << i << " " << j << " " << k;
     });
+}
+
+TEST(ObstacleLoad, IsTheBoundaryTermOfTheMomentumEquationsSumOverTheFluidFaces) {
+    // A periodic box with a block of solid cells and a random face velocity (the obstacles'
+    // faces 0) and pressure. Summed over the fluid faces of component a, the pressure gradient
+    // and the explicit step's viscous term telescope to what crosses the obstacles' faces:
+    //   F_a = Σ_faces [ A_a (p_i − p_{i−a}) − ρ ν V (L u)_a ],
+    // the load obstacleLoad adds up face by face; equal to round-off of the sums' terms.
+    const Grid g({10, 9, 8}, Vec3(0.1, 0.2, 0.3), Vec3(1.0, 0.9, 1.2), periodicFaces());
+    const parallel::SlabDecomposition slabs(g, parallel::Communicator::serial());
+    pressure::CellKinds kinds(g, 1, 0, "kinds");
+    loopSerial(g.global(), [&](int i, int j, int k) {
+        const bool inBlock = i >= 3 && i <= 6 && j >= 2 && j <= 5 && k >= 1 && k <= 4;
+        const bool carved = i == 6 && j == 5; // an L-shaped notch: corner faces too
+        kinds(i, j, k) = std::uint8_t(inBlock && !carved ? pressure::CellKind::solid
+                                                         : pressure::CellKind::fluid);
+    });
+    const pressure::PressureDomain domain(slabs, parallel::Communicator::serial(), kinds);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> r(-1, 1);
+    VectorField u(g, 3, 0, "U");
+    ScalarField p(g, 1, 0, "p");
+    const auto solidAt = [&](Index3 c) {
+        for (int a = 0; a < 3; ++a) c[a] = (c[a] + g.cells(a)) % g.cells(a);
+        return !domain.fluid(c[0], c[1], c[2]);
+    };
+    loopSerial(g.global(), [&](int i, int j, int k) {
+        p(i, j, k) = domain.fluid(i, j, k) ? r(rng) : 0.0;
+        for (int a = 0; a < 3; ++a) {
+            Index3 below{i, j, k};
+            below[a] -= 1;
+            u(i, j, k, a) = solidAt({i, j, k}) || solidAt(below) ? 0.0 : r(rng);
+        }
+    });
+    const double rho = 1.3, nu = 0.07, dt = 0.1 * pressure::explicitViscousLimit(g, nu);
+    const Vec3 centre(0.5, 0.6, 0.7);
+    const pressure::Load load = pressure::obstacleLoad(domain, u, p, rho, nu, centre);
+
+    VectorField stepped = u;
+    pressure::diffuseExplicitly(domain, stepped, nu, dt);
+    Vec3 expected = Vec3::Zero();
+    double scale = 0;
+    loopSerial(g.global(), [&](int i, int j, int k) {
+        for (int a = 0; a < 3; ++a) {
+            Index3 below{i, j, k};
+            below[a] -= 1;
+            if (solidAt({i, j, k}) || solidAt(below)) continue;
+            for (int c = 0; c < 3; ++c) below[c] = (below[c] + g.cells(c)) % g.cells(c);
+            const double area = g.cellVolume() / g.spacing(a);
+            const double pressure = area * (p(i, j, k) - p(below[0], below[1], below[2]));
+            const double viscous =
+                rho * g.cellVolume() * (stepped(i, j, k, a) - u(i, j, k, a)) / dt;
+            expected[a] += pressure - viscous;
+            scale = std::max({scale, std::abs(pressure), std::abs(viscous)});
+        }
+    });
+    for (int a = 0; a < 3; ++a)
+        EXPECT_NEAR(load.force[a], expected[a], 1e-14 * scale * double(g.cellCount()))
+            << "component " << a;
+    EXPECT_GT(load.force.norm(), 100 * 1e-14 * scale * double(g.cellCount())); // not trivially 0
+    // A uniform pressure pushes on a closed body from every side: no net force, no moment.
+    ScalarField uniform(g, 1, 0, "p");
+    loopSerial(g.global(), [&](int i, int j, int k) { uniform(i, j, k) = 2.5; });
+    const pressure::Load still = pressure::obstacleLoad(domain, u, uniform, rho, 0.0, centre);
+    EXPECT_LE(still.force.norm(), 1e-13);
+    EXPECT_LE(still.moment.norm(), 1e-13);
 }
