@@ -262,14 +262,17 @@ Diagnostics particleDiagnosticsOnSlabs(const DiagnosticsInput& in,
                                        const parallel::Communicator& comm) {
     const Grid& g = *in.grid;
     const ParticleSet& particles = *in.particles;
+    // Two ghost planes: with walls the curl's one-sided differences at a z wall reach two
+    // planes in, beyond a slab of one plane.
+    const VectorField U = parallel::withGhosts(*in.U, 2, slabs, comm);
     VectorField curl;
     if (!in.omega) {
-        if (!in.spectral)
-            throw std::invalid_argument("computeDiagnostics on slabs: omega or spectral");
         curl = VectorField(in.U->grid(), 3);
-        in.spectral->curl(*in.U, curl);
+        if (in.spectral)
+            in.spectral->curl(*in.U, curl);
+        else
+            centralCurl(U, curl);
     }
-    const VectorField U = parallel::withGhosts(*in.U, 1, slabs, comm);
     const VectorField omega = parallel::withGhosts(in.omega ? *in.omega : curl, 1, slabs, comm);
     const double share = double(U.interior().count()) / double(g.cellCount());
     const Vec3 p = particleMomentum(particles);

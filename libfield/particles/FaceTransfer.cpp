@@ -23,7 +23,8 @@ namespace {
 using Node2 = NodeValues<2>;
 
 // Component a's lattice: the cells' stencil grid shifted by −dx_a/2 along a, and the nodes it
-// holds: the cells', one more along a wall axis a (its upper wall face). A gather's lattice
+// holds: the cells', one more along a wall axis a (its upper wall face); a slab window's along z,
+// its ghost planes included, beyond a z wall too. A gather's lattice
 // (withMirrors) also holds wallMirrors nodes beyond each wall of every wall axis, so that no
 // footprint entry near a wall is dropped; its node index is then the field's index + shift.
 constexpr int wallMirrors = 2;
@@ -45,7 +46,17 @@ FaceLattice faceLattice(const TransferNodes& held, const Grid& cells, int a,
     FaceLattice f{g, nodes, NodeNumbering(nodes)};
     for (int d = 0; d < 3; ++d) {
         StencilAxis& ax = f.grid.axis[d];
-        if (ax.periodic || ax.window) continue;
+        if (ax.periodic) continue;
+        if (ax.window) {
+            // A slab of -parallel: its ghost planes hold the nodes beyond a z wall, which the
+            // mirrors map onto the planes inside, the slab's or its filled ghosts (node index
+            // = global index on a window), in the serial order of the axes.
+            if (!cells.periodic(d)) {
+                f.wall[std::size_t(d)] = true;
+                f.span[d] = cells.cells(d) + (d == a ? 1 : 0);
+            }
+            continue;
+        }
         f.wall[std::size_t(d)] = true;
         f.span[d] = cells.cells(d) + (d == a ? 1 : 0);
         const int extra = (d == a ? 1 : 0) + (withMirrors ? 2 * wallMirrors : 0);

@@ -29,19 +29,9 @@ Application pic3dApplication() {
     return app;
 }
 
-// -parallel: every face periodic (the walls' mirror planes across slabs and the diagnostics'
-// curl with walls are not yet built on slabs).
-void requirePeriodicForParallel(const Case& c) {
-    if (!c.grid().fullyPeriodic())
-        throw InputError((c.dir() / "system/meshDict").string() +
-                         ": expected every face periodic with -parallel (a box with walls runs "
-                         "serially in pic3d for now)");
-}
-
 // The solver's own settings from the case (bad input stops here, before the log), then the
 // solver on this rank's slabs.
-SolverFactory pic3dSetup(const Case& c, const parallel::Communicator& comm) {
-    if (comm.isParallel()) requirePeriodicForParallel(c);
+SolverFactory pic3dSetup(const Case& c, const parallel::Communicator&) {
     const Settings settings = readSettings(c);
     return [&c, settings](const parallel::SlabDecomposition& slabs, SolverRun& run, Log& log) {
         return std::make_unique<PicSolver>(c, settings, slabs, run, log);

@@ -13,7 +13,8 @@ foreach(script vortex3d_covector_parallel vortex3d_vic_parallel vortex3d_paralle
   set_tests_properties(mpi_${script} PROPERTIES LABELS mpi PROCESSORS 2)
 endforeach()
 # pic3d with -parallel: FLIP (rk2, nu > 0) and APIC (euler) on 1, 2 and 3 ranks against the serial
-# run (round-off; particles as a set), a restart from 2 ranks on 3, walls refused.
+# run (round-off; particles as a set), a restart from 2 ranks on 3, closed boxes (walls, a lid),
+# obstacles by multigrid in the periodic and the closed box.
 function(fieldkit_mpi_pic3d name)
   fieldkit_integration_test(mpi_pic3d_${name} mpi/pic3d_parallel.sh TIMEOUT 180
                             ARGS ${MPIEXEC_EXECUTABLE} ${ARGN})
@@ -24,7 +25,9 @@ fieldkit_mpi_pic3d(parallel_apic_euler_matches_serial apic euler 0 ranks)
 fieldkit_mpi_pic3d(parallel_flip_reflection_matches_serial flip rk2 0.02 ranks reflection)
 fieldkit_mpi_pic3d(parallel_apic_euler_reflection_matches_serial apic euler 0 ranks reflection)
 fieldkit_mpi_pic3d(restart_from_2_ranks_on_3_matches_serial apic rk2 0.02 restart)
-fieldkit_mpi_pic3d(parallel_walls_refused apic euler 0 walls)
+fieldkit_mpi_pic3d(parallel_walls_flip_rk2_matches_serial flip rk2 0.02 walls)
+fieldkit_mpi_pic3d(parallel_walls_apic_rk3_reflection_matches_serial apic rk3 0 walls reflection)
+fieldkit_mpi_pic3d(parallel_walls_obstacle_multigrid_matches_serial apic rk2 0.02 wallsObstacle)
 fieldkit_mpi_pic3d(parallel_obstacle_multigrid_matches_serial apic rk2 0.02 obstacle)
 # SIGTERM to one rank and to mpirun: one consistent time, every rank ends (every solver).
 foreach(solver lbm3d vortex3d pic3d)

@@ -2,11 +2,13 @@
 # cells (15 planes: slabs of 8 + 7 on 2 ranks, 5 + 5 + 5 on 3; the drift carries particles
 # across the slab faces, the periodic one included), quadratic kernel, 8 particles per cell,
 # to t = 0.5 at maxCo = 0.5. Mode `ranks`: run serially and under mpirun on 1, 2 and 3 ranks;
-# mode `restart`: written by 2 ranks to t = 0.25 and restarted on 3; mode `walls`: a box with
-# walls is refused under -parallel. U and p, the particles as a set, and every diagnostics.csv
-# column must equal the serial (uninterrupted) run's to round-off.
+# mode `restart`: written by 2 ranks to t = 0.25 and restarted on 3; mode `walls`: the same box
+# closed by walls on all six faces, its y = max face a lid moving at (1, 0, 0.5) (no slip with
+# nu > 0: the corners where the lid meets the z walls, across the slab axis, compose their
+# mirrors as the serial run does), the cosine solve, 1, 2, 3 ranks. U and p, the particles as a
+# set, and every diagnostics.csv column must equal the serial (uninterrupted) run's to round-off.
 # Mode `obstacle`: a solid ball (radius 1.2, across the slab faces of 2 and 3 ranks) in the same
-# box, the multigrid solve to pressureTolerance 1e-10, 1, 2, 3 ranks against the serial run over
+# box (mode `wallsObstacle`: in the closed box of mode walls), the multigrid solve to pressureTolerance 1e-10, 1, 2, 3 ranks against the serial run over
 # its steps (at most 10) within 100 x pressureTolerance of each quantity's scale (issue 17: hypre's
 # iterations are not the same arithmetic on every rank count); the particles by count (at that
 # tolerance two particles' sorted x may swap), every particle outside the solid cells.
@@ -49,21 +51,9 @@ make_case() {
 }
 
 
-if [ "$mode" = walls ]; then
-    dir="$FIELDKIT_SCRATCH/walls"
-    make_case "$dir" "$transfer" "$advection" "$nu"
-    printf 'projection = none\n' >> "$dir/system/pic3dDict"
-    printf 'cells = 16 16 15\nlength = 6.283185307179586 6.283185307179586 5.890486225480862\n[boundary]\nzmin = wall\nzmax = wall\n' > "$dir/system/meshDict"
-    if mpirun 2 pic3d -case "$dir" -parallel > "$dir/log" 2>&1; then
-        echo "FAIL: walls accepted with -parallel"; exit 1
-    fi
-    grep "system/meshDict" "$dir/log"
-    exit 0
-fi
-
 serial="$FIELDKIT_SCRATCH/serial"
 make_case "$serial" "$transfer" "$advection" "$nu"
-if [ "$mode" = obstacle ]; then
+if [ "$mode" = obstacle ] || [ "$mode" = wallsObstacle ]; then
     printf '[region.ball]\nshape = sphere\ncentre = 3.1 3.1 2.9\nradius = 1.2\nsolid = true\n' \
         >> "$serial/system/setFieldsDict"
     printf 'pressureTolerance = 1e-10\n' >> "$serial/system/pic3dDict"
@@ -71,6 +61,12 @@ if [ "$mode" = obstacle ]; then
         "$serial/system/controlDict"
     setFields -case "$serial" > "$serial/log.setFields"
     $PY -c "import h5py; f = h5py.File('$serial/0/fields.h5', 'r+'); u = f['U']; a = u[...]; a[..., 2] += 0.8; a[f['solid'][...] == 1] = 0; u[...] = a"
+fi
+# The closed box after setFields (whose random field needs the periodic one): the first
+# projection takes the start's flow through the walls away.
+if [ "$mode" = walls ] || [ "$mode" = wallsObstacle ]; then
+    printf '[boundary]\nxmin = wall\nxmax = wall\nymin = wall\nymax = movingWall\nzmin = wall\nzmax = wall\n[boundary.ymax]\nvelocity = 1 0 0.5\n' \
+        >> "$serial/system/meshDict"
 fi
 fresh() { rm -rf "$1" && cp -r "$serial" "$1"; }
 for n in 1 2 3; do fresh "$FIELDKIT_SCRATCH/np$n"; done
@@ -81,14 +77,14 @@ steps=$($PY -c "import h5py; print(h5py.File('$serial/$last/fields.h5')['/'].att
 transforms=20
 [ "$splitting" = reflection ] && transforms=40
 tol=$($PY -c "import math; print(2.2e-16 * math.log2(16 * 16 * 15) * $transforms * $steps)")
-if [ "$mode" = obstacle ]; then
+if [ "$mode" = obstacle ] || [ "$mode" = wallsObstacle ]; then
     [ "$steps" -le 10 ] || { echo "FAIL: $steps steps; the comparison holds over at most 10"; exit 1; }
     tol=1e-8
     grep -q "Obstacles: .* solid cells" "$serial/log"
 fi
 echo "$transfer, advection $advection, nu $nu, $splitting: last time $last, $steps steps, tolerance $tol"
 
-if [ "$mode" = obstacle ]; then
+if [ "$mode" = obstacle ] || [ "$mode" = wallsObstacle ]; then
     for n in 1 2 3; do
         dir="$FIELDKIT_SCRATCH/np$n"
         mpirun "$n" pic3d -case "$dir" -parallel > "$dir/log"
@@ -107,7 +103,7 @@ with h5py.File(f"{d}/fields.h5") as f, h5py.File(f"{d}/particles.h5") as p:
 print(f"particles in solid cells: {inside} of {x.shape[0]}")
 sys.exit(0 if inside == 0 else 1)
 PYEOF
-elif [ "$mode" = ranks ]; then
+elif [ "$mode" = ranks ] || [ "$mode" = walls ]; then
     for n in 1 2 3; do
         dir="$FIELDKIT_SCRATCH/np$n"
         mpirun "$n" pic3d -case "$dir" -parallel > "$dir/log"
