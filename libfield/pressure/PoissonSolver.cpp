@@ -25,9 +25,9 @@ std::optional<std::string> cannotApply(PoissonMethod method, const PressureDomai
             return "spectral needs every cell fluid (obstacles or air need multigrid)";
         return std::nullopt;
     case PoissonMethod::cosine:
-        if (periodic) return "cosine needs a wall or outlet face (a periodic box is spectral)";
         if (!domain.everyCellFluid())
             return "cosine needs every cell fluid (obstacles or air need multigrid)";
+        if (periodic) return "cosine needs a wall or outlet face (a periodic box is spectral)";
         return std::nullopt;
     case PoissonMethod::multigrid: return std::nullopt;
     }

@@ -120,4 +120,24 @@ else:
     ok &= abs(Kpic / Ksa - 1) <= 0.015
 sys.exit(0 if ok else 1)
 PYEOF
+# Bad input on the finished case, one line naming the key, exit 1, nothing written: a direct
+# solver with an obstacle, a fixed deltaT above the explicit viscous limit dx^2 / (4 nu).
+refuse() { # key, then the pic3d arguments
+  local key=$1 out rc
+  shift
+  cp "$dir/postProcessing/diagnostics.csv" "$FIELDKIT_SCRATCH/before.csv"
+  set +e
+  out=$(pic3d -case "$dir" "$@" 2>&1 >/dev/null)
+  rc=$?
+  set -e
+  echo "$out"
+  [ $rc -eq 1 ] && [ "$(printf '%s\n' "$out" | wc -l)" -eq 1 ] && printf '%s' "$out" | grep -q "$key" ||
+    { echo "FAIL: $* accepted or not one line naming $key (rc $rc)"; exit 1; }
+  cmp -s "$dir/postProcessing/diagnostics.csv" "$FIELDKIT_SCRATCH/before.csv" ||
+    { echo "FAIL: the refused run changed diagnostics.csv"; exit 1; }
+}
+refuse pressureSolver --pic3dDict.pressureSolver=spectral
+refuse pressureSolver --pic3dDict.pressureSolver=cosine
+sed -i '/^maxCo/d; s/^deltaT = .*/deltaT = 0.01/' "$dir/system/controlDict"
+refuse deltaT
 echo "obstacle_array $mode: ok"
