@@ -8,6 +8,8 @@ fieldkit_integration_test(cases_rotatingBlob_allrun_tiny cases/allrun.sh TIMEOUT
                           ARGS rotatingBlob apic pic)
 fieldkit_integration_test(cases_cavity2D_allrun_tiny cases/allrun.sh TIMEOUT 120
                           ARGS cavity2D pic3d lbm3d)
-foreach(case taylorGreen3D lidDrivenCavity sphereDrag cylinder2D vortexRing leapfrogRings)
+fieldkit_integration_test(cases_lidDrivenCavity_allrun_tiny cases/allrun.sh TIMEOUT 120
+                          ARGS lidDrivenCavity . pic3d)
+foreach(case taylorGreen3D sphereDrag cylinder2D vortexRing leapfrogRings)
   fieldkit_integration_test(cases_${case}_allrun_tiny cases/allrun.sh TIMEOUT 120 ARGS ${case})
 endforeach()
