@@ -95,4 +95,36 @@ Load obstacleLoad(const PressureDomain& domain, const VectorField& u, const Scal
     return load;
 }
 
+Load obstacleFaceLoad(const PressureDomain& domain, const VectorField& faceMass,
+                      const VectorField& u, double dt) {
+    const Grid& g = domain.grid();
+    const auto m = faceMass.view();
+    const auto v = u.view();
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+    loopSerial(g.local(), [&](int i, int j, int k) {
+        for (int a = 0; a < 3; ++a) {
+            if (g.cells(a) == 1) continue;
+            const Index3 at{i, j, k};
+            if (!g.periodic(a) && at[a] == 0) continue; // a wall's face
+            Index3 below = at;
+            below[a] -= 1;
+            if (domain.kind(i, j, k) != CellKind::solid &&
+                domain.kind(below[0], below[1], below[2]) != CellKind::solid)
+                continue;
+            Vec3 F = Vec3::Zero();
+            F[a] = m(i, j, k, a) * v(i, j, k, a) / dt;
+            Vec3 x = g.cellCentre(i, j, k);
+            x[a] -= g.spacing(a) / 2;
+            force += F;
+            moment += x.cross(F);
+        }
+    });
+    double sums[6] = {force[0], force[1], force[2], moment[0], moment[1], moment[2]};
+    if (domain.communicator().isParallel()) domain.communicator().sum(std::span<double>(sums));
+    Load load;
+    load.force = Vec3(sums[0], sums[1], sums[2]);
+    load.moment = Vec3(sums[3], sums[4], sums[5]);
+    return load;
+}
+
 } // namespace fieldkit::pressure

@@ -9,9 +9,11 @@
 //     (StaggeredFields.hpp) takes from an obstacle loses ρν (u − u_nb) V / dx_d² to it, with
 //     u_nb = −u across an obstacle's face (the no-slip image, 2 ρν u A_d / dx_d) and u_nb = 0
 //     on an obstacle's own face.
-// So in a steady Stokes flow the force on the obstacles equals the body force on the fluid
-// faces (test_obstacles). Walls' loads are not included. Each contribution acts at the centre
-// of the obstacle face it crosses, for the moment.
+// These are the boundary terms of the grid's equations (test_obstacles). The particles also
+// deposit momentum onto the obstacle's own faces, which the projection's face rules set to 0:
+// obstacleFaceLoad is that momentum as a rate, the rest of what the obstacle takes from the
+// fluid. Walls' loads are not included. Each contribution acts at the centre of the obstacle face
+// it crosses (or is), for the moment.
 #include "core/Field.hpp"
 #include "core/Vec3.hpp"
 #include "pressure/PressureDomain.hpp"
@@ -27,5 +29,12 @@ struct Load {
 // the ranks. Collective.
 Load obstacleLoad(const PressureDomain& domain, const VectorField& u, const ScalarField& p,
                   double rho, double nu, const Vec3& centre);
+
+// Σ m_f u_f / dt over the faces of the solid cells (those with a solid cell on either side; not
+// a wall's), with u the velocity the projection starts from and m the faces' particle mass: the
+// momentum the face rules take out of the fluid per unit time, its moment about the origin.
+// Summed over the ranks. Collective.
+Load obstacleFaceLoad(const PressureDomain& domain, const VectorField& faceMass,
+                      const VectorField& u, double dt);
 
 } // namespace fieldkit::pressure

@@ -173,9 +173,16 @@ void PicSolver::stepFirstOrder(double dt) {
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), &domain_, dt); });
     t.time("projection", [&] {
+        keepFaceRuleLoad(dt);
         checkPressure(projectVelocity(s_, settings_, projection_.get(), physics.rho, dt));
     });
     t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
+}
+
+// With obstacles, before the projection that sets their faces: what it takes off them.
+void PicSolver::keepFaceRuleLoad(double dt) {
+    if (s_.solid && projection_)
+        faceRuleLoad_ = pressure::obstacleFaceLoad(domain_, s_.faceMass, s_.faceVelocity, dt);
 }
 
 // METHODS §2a: half a step to the projection, the particles reflected across it, and the second
@@ -201,6 +208,7 @@ void PicSolver::stepWithReflection(double dt) {
     t.time("particlesToGrid", [&] { transferToGrid(s_, settings_, slabs_, comm_); });
     t.time("forces", [&] { applyForces(s_, physics, spectral_.get(), &domain_, half); });
     t.time("projection", [&] {
+        keepFaceRuleLoad(half);
         checkPressure(projectVelocity(s_, settings_, projection_.get(), physics.rho, half));
     });
     t.time("gridToParticles", [&] { transferToParticles(s_, settings_, slabs_, comm_); });
@@ -272,14 +280,15 @@ std::string PicSolver::summary(double dt) const {
 }
 
 // The surface balance on the staircase (pressure/ObstacleForce.hpp) of the state the step
-// ended with.
+// ended with, and what its last projection took off the obstacles' faces.
 std::optional<ObstacleLoad> PicSolver::obstacleLoad(const Vec3& centre) {
     if (!s_.solid) return std::nullopt;
     const pressure::Load l = pressure::obstacleLoad(
         domain_, s_.faceVelocity, s_.pressure, case_.physics().rho, case_.physics().nu, centre);
+    const pressure::Load& r = faceRuleLoad_;
     ObstacleLoad load;
-    load.force = l.force;
-    load.moment = l.moment;
+    load.force = l.force + r.force;
+    load.moment = l.moment + r.moment - centre.cross(r.force);
     return load;
 }
 

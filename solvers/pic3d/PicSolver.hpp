@@ -14,6 +14,7 @@
 #include "output/DiagnosticsCsv.hpp"
 #include "parallel/SlabDecomposition.hpp"
 #include "pressure/FaceProjection.hpp"
+#include "pressure/ObstacleForce.hpp"
 #include "pressure/PoissonSolver.hpp"
 #include "pressure/PressureDomain.hpp"
 #include "run/Log.hpp"
@@ -45,6 +46,7 @@ public:
 private:
     void stepFirstOrder(double dt);
     void checkPressure(const pressure::PoissonReport& report);
+    void keepFaceRuleLoad(double dt);
     void stepWithReflection(double dt);
     Diagnostics diagnostics() const;
     void writeRow(const Diagnostics& row);
@@ -66,6 +68,9 @@ private:
     double courant_ = 0;                              // of the last step
     std::optional<pressure::PoissonReport> pressure_; // the last step's multigrid solve
     std::unique_ptr<io::CsvWriter> solverInfo_;       // rank 0's, with multigrid: a row a step
+    // With obstacles: the momentum the step's last projection took off their faces, a rate,
+    // its moment about the origin (pressure/ObstacleForce.hpp's obstacleFaceLoad).
+    pressure::Load faceRuleLoad_;
 };
 
 } // namespace fieldkit::pic3d

@@ -182,3 +182,47 @@ TEST(ObstacleLoad, IsTheBoundaryTermOfTheMomentumEquationsSumOverTheFluidFaces) 
     EXPECT_LE(still.force.norm(), 1e-13);
     EXPECT_LE(still.moment.norm(), 1e-13);
 }
+
+TEST(ObstacleFaceLoad, IsTheMomentumOnTheFacesOfSolidCellsPerUnitTime) {
+    // One solid cell in a periodic box, and one beside a wall: each cell has two faces along
+    // each axis, every other face holds no obstacle's momentum, and a wall's own face is the
+    // wall's. With m = 2 and u = (1, -3, 0.5) on every face, the load is 2 faces x m u / dt
+    // per axis for the periodic box; beside the wall at y = 0 the lower y face is not counted.
+    std::array<FaceCondition, 6> faces{};
+    faces[Face(2)].kind = BoundaryKind::wall;
+    faces[Face(3)].kind = BoundaryKind::wall;
+    for (const bool wall : {false, true}) {
+        const Grid g({6, 5, 4}, Vec3::Zero(), Vec3(0.6, 0.5, 0.4), wall ? faces : periodicFaces());
+        const parallel::SlabDecomposition slabs(g, parallel::Communicator::serial());
+        pressure::CellKinds kinds(g, 1, 0, "kinds");
+        kinds.fill(std::uint8_t(pressure::CellKind::fluid));
+        const Index3 c{2, wall ? 0 : 2, 1};
+        kinds(c[0], c[1], c[2]) = std::uint8_t(pressure::CellKind::solid);
+        const pressure::PressureDomain domain(slabs, parallel::Communicator::serial(), kinds);
+        VectorField m(g, 3, 0, "m"), u(g, 3, 0, "U");
+        const Vec3 velocity(1, -3, 0.5);
+        loopSerial(g.global(), [&](int i, int j, int k) {
+            for (int a = 0; a < 3; ++a) {
+                m(i, j, k, a) = 2;
+                u(i, j, k, a) = velocity[a];
+            }
+        });
+        const double dt = 0.25;
+        const pressure::Load load = pressure::obstacleFaceLoad(domain, m, u, dt);
+        Vec3 expected = 2 * 2 * velocity / dt;
+        if (wall) expected[1] /= 2;
+        for (int a = 0; a < 3; ++a) EXPECT_DOUBLE_EQ(load.force[a], expected[a]) << a;
+        // The moment about the origin of forces at the counted faces' centres.
+        Vec3 moment = Vec3::Zero();
+        for (int a = 0; a < 3; ++a)
+            for (const int side : {0, 1}) {
+                if (wall && a == 1 && side == 0) continue;
+                Vec3 x = g.cellCentre(c[0], c[1], c[2]);
+                x[a] += (side - 0.5) * g.spacing(a);
+                Vec3 F = Vec3::Zero();
+                F[a] = 2 * velocity[a] / dt;
+                moment += x.cross(F);
+            }
+        for (int a = 0; a < 3; ++a) EXPECT_NEAR(load.moment[a], moment[a], 1e-14) << a;
+    }
+}

@@ -20,12 +20,16 @@
 # Both modes: the particle count and mass stay what setFields seeded (none in the solid cells),
 # no particle ever sits in a solid cell, and the log names the obstacle and the multigrid solve.
 # forceCoefficients on pic3d (referenceVelocity 1; the area 2 r dz and the centre from the
-# region): its force F = Cd q A, the surface balance of pressure/ObstacleForce.hpp, averaged
-# over the last unit of time, is the body force on the fluid faces (rho g V times the x faces
-# that touch no solid) less what the transfers exchange with the obstacle in the kernel's layer
-# beside it (particles deposit onto the obstacle's faces, which the projection sets to 0):
-# measured 3.4 % short over t in [3, 4] at 32^2 (2.9 % once steady, t in [5, 6]) and 2.3 % at
-# 64^2 over [5, 6]; asserted within 5 %. lbm3d's momentum exchange is printed beside it.
+# region): its force F = Cd q A (pressure/ObstacleForce.hpp: the surface balance of the grid's
+# equations on the staircase plus the momentum the particles deposit onto the obstacle's faces,
+# which the projection sets to 0), averaged over the last unit of time, balances the body force
+# on the particles less their momentum's growth, M g - dP/dt (no walls: the obstacle takes the
+# rest), to within what PIC's internal forces fail to conserve: the grid's pressure and viscous
+# forces reach the particles through the faces' particle masses, which beside the obstacle are
+# not the rho V the balance telescopes with. Measured -1.2 % at 32^2 and 64^2 once steady
+# (t in [5, 6]; -1.2 % over [3, 4] at 32^2); asserted within 2 %. (Without the faces' deposits
+# the surface balance alone was 3.9 % and 2.8 % short.) lbm3d's momentum exchange is printed
+# beside it.
 source "$(dirname "$0")/common.sh"
 mode=${1:?mode: lbm3d or sanganiAcrivos}
 n=32 T=4
@@ -97,18 +101,20 @@ mass = d["mass"]
 massDrift = float(np.max(np.abs(mass - mass[0])) / mass[0])
 print(f"mass drift {massDrift:.2e} (round-off)")
 ok &= massDrift <= 1e-13
-fluidFaces = int(np.sum((solid[0] == 0) & (np.roll(solid[0], 1, axis=1) == 0)))
-balance = g * volume / n**2 * fluidFaces  # rho g V N_x, V = dz / n^2
 def force(case):
     lines = [l for l in open(f"{case}/postProcessing/cylinder/coefficients.csv") if not l.startswith("#")]
     coeff = np.array([[float(v) for v in l.split(",")] for l in lines[1:]])
     late = coeff[:, 0] >= float(T) - 1
     return float(np.mean(coeff[late, 1])) * 0.5 * (0.3 / n)  # q = 1/2, A = 2 r dz
 F = force(pic)
-print(f"forceCoefficients: pic3d F = {F:.6g} over t >= {float(T) - 1}, body force on the fluid "
-      f"faces {balance:.6g} ({100 * (F / balance - 1):+.2f} %); lbm3d's momentum exchange "
-      f"{force(lbm):.6g}, its body force on the fluid {g * volume / n**2 * int((solid == 0).sum()):.6g}")
-ok &= abs(F / balance - 1) <= 0.05
+t, P = d["time"], d["momentum_x"]
+late = t >= float(T) - 1
+growth = (P[-1] - P[late][0]) / (t[-1] - t[late][0])
+balance = d["mass"][-1] * g - growth
+print(f"forceCoefficients: pic3d F = {F:.6g} over t >= {float(T) - 1}; M g - dP/dt = {balance:.6g} "
+      f"({100 * (F / balance - 1):+.2f} %); lbm3d's momentum exchange {force(lbm):.6g}, its body "
+      f"force on the fluid {g * volume / n**2 * int((solid == 0).sum()):.6g}")
+ok &= abs(F / balance - 1) <= 0.02
 Klbm, _ = drag(lbm)
 print(f"K = F / (mu U) at t = {T}: pic3d {Kpic:.4f}, lbm3d {Klbm:.4f} ({100 * (Kpic / Klbm - 1):+.2f} %)")
 if mode == "lbm3d":
