@@ -113,7 +113,12 @@ double explicitViscousLimit(const Grid& g, double nu) {
     return sum > 0 && nu > 0 ? 1.0 / (2 * nu * sum) : std::numeric_limits<double>::infinity();
 }
 
-void diffuseExplicitly(const PressureDomain& domain, VectorField& u, double nu, double dt) {
+namespace {
+
+// diffuseExplicitly's step; Obstacles: whether any cell is solid (without, no cell kind is read,
+// so a box without obstacles steps as fast as before they were built).
+template <bool Obstacles>
+void diffuse(const PressureDomain& domain, VectorField& u, double nu, double dt) {
     const Grid& g = domain.grid();
     const VectorField w = parallel::withGhosts(u, 1, domain.slabs(), domain.communicator());
     const auto v = w.view();
@@ -121,9 +126,11 @@ void diffuseExplicitly(const PressureDomain& domain, VectorField& u, double nu, 
     // The cell kinds with two ghost layers: a neighbour face's lower cell lies two cells below
     // a face on the slab's first plane. Cells beyond a wall are not solid.
     const CellKinds kinds =
-        parallel::withGhosts(domain.kinds(), 2, domain.slabs(), domain.communicator());
+        Obstacles ? parallel::withGhosts(domain.kinds(), 2, domain.slabs(), domain.communicator())
+                  : CellKinds();
     const auto kind = kinds.view();
     const auto solid = [&](const Index3& c) {
+        if constexpr (!Obstacles) return false;
         for (int d = 0; d < 3; ++d)
             if (!g.periodic(d) && (c[d] < 0 || c[d] >= g.cells(d))) return false;
         return kind(c[0], c[1], c[2]) == std::uint8_t(CellKind::solid);
@@ -181,6 +188,15 @@ void diffuseExplicitly(const PressureDomain& domain, VectorField& u, double nu, 
             o(i, j, k, a) = here + nu * dt * lap;
         }
     });
+}
+
+} // namespace
+
+void diffuseExplicitly(const PressureDomain& domain, VectorField& u, double nu, double dt) {
+    if (domain.everyCellFluid())
+        diffuse<false>(domain, u, nu, dt);
+    else
+        diffuse<true>(domain, u, nu, dt);
 }
 
 } // namespace fieldkit::pressure
