@@ -11,25 +11,15 @@ Load obstacleLoad(const PressureDomain& domain, const VectorField& u, const Scal
                   double rho, double nu, const Vec3& centre) {
     const Grid& g = domain.grid();
     const parallel::Communicator& comm = domain.communicator();
-    // As diffuseExplicitly reads them: the faces with one ghost layer, the kinds with two.
+    // As diffuseExplicitly reads them: the faces with one ghost layer.
     const VectorField w = parallel::withGhosts(u, 1, domain.slabs(), comm);
-    const CellKinds kinds = parallel::withGhosts(domain.kinds(), 2, domain.slabs(), comm);
     const auto v = w.view();
-    const auto kind = kinds.view();
     const auto pv = p.view();
     const auto inBox = [&](const Index3& c, int d) {
         return g.periodic(d) || (c[d] >= 0 && c[d] < g.cells(d));
     };
-    const auto solid = [&](const Index3& c) {
-        for (int d = 0; d < 3; ++d)
-            if (!inBox(c, d)) return false;
-        return kind(c[0], c[1], c[2]) == std::uint8_t(CellKind::solid);
-    };
-    const auto obstacleFace = [&](Index3 f, int a) {
-        if (solid(f)) return true;
-        f[a] -= 1;
-        return solid(f);
-    };
+    const auto solid = [&](const Index3& c) { return domain.solid(c); };
+    const auto obstacleFace = [&](const Index3& f, int a) { return domain.obstacleFace(f, a); };
     const double volume = g.cellVolume();
     Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
     const auto add = [&](int a, double f, const Vec3& at) {

@@ -21,13 +21,13 @@ FaceRule faceRule(BoundaryKind kind) {
 
 PressureDomain::PressureDomain(const parallel::SlabDecomposition& slabs,
                                const parallel::Communicator& comm)
-    : slabs_(slabs), comm_(comm), kinds_(slabs.localGrid(), 1, 1, "cellKind") {
+    : slabs_(slabs), comm_(comm), kinds_(slabs.localGrid(), 1, 2, "cellKind") {
     classify();
 }
 
 PressureDomain::PressureDomain(const parallel::SlabDecomposition& slabs,
                                const parallel::Communicator& comm, const CellKinds& kinds)
-    : slabs_(slabs), comm_(comm), kinds_(slabs.localGrid(), 1, 1, "cellKind") {
+    : slabs_(slabs), comm_(comm), kinds_(slabs.localGrid(), 1, 2, "cellKind") {
     if (!(kinds.interior() == kinds_.interior()))
         throw std::invalid_argument("PressureDomain: the cell kinds must cover this rank's slab");
     const auto in = kinds.view();
@@ -145,6 +145,19 @@ double PressureDomain::relativeResidual(const ScalarField& b, const ScalarField&
         return c * c;
     }));
     return b2 > 0 ? std::sqrt(r2 / b2) : 0.0;
+}
+
+bool PressureDomain::solid(const Index3& c) const {
+    const Grid& g = grid();
+    for (int d = 0; d < 3; ++d)
+        if (!g.periodic(d) && (c[d] < 0 || c[d] >= g.cells(d))) return false;
+    return kinds_(c[0], c[1], c[2]) == std::uint8_t(CellKind::solid);
+}
+
+bool PressureDomain::obstacleFace(Index3 f, int a) const {
+    if (solid(f)) return true;
+    f[a] -= 1;
+    return solid(f);
 }
 
 } // namespace fieldkit::pressure

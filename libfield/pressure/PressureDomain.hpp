@@ -47,8 +47,13 @@ public:
     bool fluid(int i, int j, int k) const {
         return kinds_(i, j, k) == std::uint8_t(CellKind::fluid);
     }
-    // The kinds with one ghost layer (filled), for loops that read many cells.
+    // The kinds with two ghost layers (filled), for loops that read many cells.
     const CellKinds& kinds() const { return kinds_; }
+    // Whether cell c (this rank's slab or up to two cells beyond it) is solid; a cell beyond a
+    // wall is not. Whether component a's face f (between cells f − e_a and f) is an obstacle's,
+    // a face of a solid cell: it holds the solid's velocity, 0.
+    bool solid(const Index3& c) const;
+    bool obstacleFace(Index3 f, int a) const;
 
     // Over all ranks: the fluid cells, and whether any cell is solid or air.
     std::int64_t fluidCells() const { return fluidCells_; }
@@ -75,7 +80,7 @@ private:
     parallel::SlabDecomposition slabs_;
     parallel::Communicator comm_;
     std::array<FaceRule, 6> faces_{};
-    CellKinds kinds_; // the slab with one ghost layer, filled across slab and periodic faces
+    CellKinds kinds_; // the slab with two ghost layers, filled across slab and periodic faces
     std::int64_t fluidCells_ = 0;
     bool singular_ = true;
 };

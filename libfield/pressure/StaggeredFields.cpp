@@ -123,24 +123,15 @@ void diffuse(const PressureDomain& domain, VectorField& u, double nu, double dt)
     const VectorField w = parallel::withGhosts(u, 1, domain.slabs(), domain.communicator());
     const auto v = w.view();
     auto o = u.view();
-    // The cell kinds with two ghost layers: a neighbour face's lower cell lies two cells below
-    // a face on the slab's first plane. Cells beyond a wall are not solid.
-    const CellKinds kinds =
-        Obstacles ? parallel::withGhosts(domain.kinds(), 2, domain.slabs(), domain.communicator())
-                  : CellKinds();
-    const auto kind = kinds.view();
+    // The domain's kinds reach the two cells below a face on the slab's first plane that a
+    // neighbour face's lower cell may be.
     const auto solid = [&](const Index3& c) {
         if constexpr (!Obstacles) return false;
-        for (int d = 0; d < 3; ++d)
-            if (!g.periodic(d) && (c[d] < 0 || c[d] >= g.cells(d))) return false;
-        return kind(c[0], c[1], c[2]) == std::uint8_t(CellKind::solid);
+        return domain.solid(c);
     };
-    // Whether component a's face `f` (between cells f − e_a and f) is an obstacle's: it holds
-    // the solid's velocity, 0.
     const auto obstacleFace = [&](const Index3& f, int a) {
-        Index3 below = f;
-        below[a] -= 1;
-        return solid(f) || solid(below);
+        if constexpr (!Obstacles) return false;
+        return domain.obstacleFace(f, a);
     };
     // Component a's neighbour of face `at` along d (side −1 or +1), mirrored beyond a wall and
     // beyond an obstacle's face.
